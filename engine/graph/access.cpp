@@ -1,0 +1,110 @@
+#include "graph/access.h"
+
+#include <array>
+#include <string>
+
+namespace nimbus {
+namespace {
+
+constexpr VkPipelineStageFlags2 k_compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+constexpr VkPipelineStageFlags2 k_transfer = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+
+// Rows in the order of enum Access.
+constexpr VkImageUsageFlags k_storage_image = VK_IMAGE_USAGE_STORAGE_BIT;
+constexpr VkBufferUsageFlags k_storage_buffer = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+
+// Rows in the order of enum Access.
+constexpr std::array<AccessInfo, 9> k_table = {{
+    // name, stage, access, layout, reads, writes, image_ok, buffer_ok, image usage, buffer usage
+    {"storage-read", k_compute, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, true,
+     false, true, true, k_storage_image, k_storage_buffer},
+    {"storage-write", k_compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL,
+     false, true, true, true, k_storage_image, k_storage_buffer},
+    {"storage-read-write", k_compute,
+     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+     VK_IMAGE_LAYOUT_GENERAL, true, true, true, true, k_storage_image, k_storage_buffer},
+    {"sampled-read", k_compute, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, true, false, true, false, VK_IMAGE_USAGE_SAMPLED_BIT,
+     0},
+    {"uniform-read", k_compute, VK_ACCESS_2_UNIFORM_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED, true,
+     false, false, true, 0, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT},
+    {"transfer-src", k_transfer, VK_ACCESS_2_TRANSFER_READ_BIT,
+     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, true, false, true, true, VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+     VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
+    {"transfer-dst", k_transfer, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, false, true, true, true, VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+     VK_BUFFER_USAGE_TRANSFER_DST_BIT},
+    {"host-read", VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
+     VK_IMAGE_LAYOUT_UNDEFINED, true, false, false, true, 0, 0},
+    // The presentation engine waits on a semaphore; the barrier only needs the layout.
+    {"present", VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, true,
+     false, true, false, 0, 0},
+}};
+
+template <typename Flags, size_t N>
+std::string join(Flags flags, const std::array<std::pair<Flags, const char*>, N>& names) {
+  if (flags == 0) return "NONE";
+  std::string out;
+  for (const auto& [bit, name] : names) {
+    if ((flags & bit) == bit) {
+      if (!out.empty()) out += "|";
+      out += name;
+      flags &= ~bit;
+    }
+  }
+  if (flags) out += (out.empty() ? "" : "|") + std::string("0x") + std::to_string(flags);
+  return out;
+}
+
+}  // namespace
+
+const AccessInfo& access_info(Access access) {
+  return k_table[static_cast<size_t>(access)];
+}
+
+std::string stage_names(VkPipelineStageFlags2 stages) {
+  static const std::array<std::pair<VkPipelineStageFlags2, const char*>, 4> names = {{
+      {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, "COMPUTE"},
+      {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, "TRANSFER"},
+      {VK_PIPELINE_STAGE_2_HOST_BIT, "HOST"},
+      {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, "COLOR_ATTACHMENT"},
+  }};
+  return join(stages, names);
+}
+
+std::string access_names(VkAccessFlags2 access) {
+  static const std::array<std::pair<VkAccessFlags2, const char*>, 8> names = {{
+      {VK_ACCESS_2_SHADER_STORAGE_READ_BIT, "STORAGE_READ"},
+      {VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, "STORAGE_WRITE"},
+      {VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, "SAMPLED_READ"},
+      {VK_ACCESS_2_UNIFORM_READ_BIT, "UNIFORM_READ"},
+      {VK_ACCESS_2_TRANSFER_READ_BIT, "TRANSFER_READ"},
+      {VK_ACCESS_2_TRANSFER_WRITE_BIT, "TRANSFER_WRITE"},
+      {VK_ACCESS_2_HOST_READ_BIT, "HOST_READ"},
+      {VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, "COLOR_ATTACHMENT_WRITE"},
+  }};
+  return join(access, names);
+}
+
+std::string_view layout_name(VkImageLayout layout) {
+  switch (layout) {
+    case VK_IMAGE_LAYOUT_UNDEFINED:
+      return "UNDEFINED";
+    case VK_IMAGE_LAYOUT_GENERAL:
+      return "GENERAL";
+    case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL:
+      return "SHADER_READ_ONLY";
+    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL:
+      return "TRANSFER_SRC";
+    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL:
+      return "TRANSFER_DST";
+    case VK_IMAGE_LAYOUT_PRESENT_SRC_KHR:
+      return "PRESENT_SRC";
+    case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL:
+      return "COLOR_ATTACHMENT";
+    default:
+      return "OTHER";
+  }
+}
+
+}  // namespace nimbus

@@ -1,0 +1,44 @@
+// The one table of the render graph: how each kind of access a pass declares maps to a pipeline
+// stage, an access mask and an image layout (synchronization2 values). Every barrier the graph
+// plans is derived from these rows; nothing else in Nimbus spells out a stage or access mask.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <string_view>
+
+namespace nimbus {
+
+enum class Access : uint8_t {
+  StorageRead,       // imageLoad / readonly SSBO in a compute shader
+  StorageWrite,      // imageStore / writeonly SSBO: the previous contents are not read
+  StorageReadWrite,  // read-modify-write in one pass (atomics, in-place updates)
+  SampledRead,       // texture() through a sampler
+  UniformRead,       // uniform buffer
+  TransferSrc,       // copy source (readback)
+  TransferDst,       // copy, clear, update or fill destination
+  HostRead,          // read by the CPU after the frame's fence (readback buffers)
+  Present,           // handed to the swapchain
+};
+
+struct AccessInfo {
+  std::string_view name;
+  VkPipelineStageFlags2 stage;
+  VkAccessFlags2 access;
+  VkImageLayout layout;  // for images; buffers ignore it
+  bool reads;
+  bool writes;
+  bool image_ok;
+  bool buffer_ok;
+  VkImageUsageFlags image_usage;    // what an image needs to be created with for this access
+  VkBufferUsageFlags buffer_usage;  // ...and a buffer
+};
+
+const AccessInfo& access_info(Access access);
+
+// Short names for printed plans: "COMPUTE", "SHADER_STORAGE_WRITE", "GENERAL".
+std::string stage_names(VkPipelineStageFlags2 stages);
+std::string access_names(VkAccessFlags2 access);
+std::string_view layout_name(VkImageLayout layout);
+
+}  // namespace nimbus

@@ -1,0 +1,154 @@
+// Render graph declarations (the "setup" half; see plan.h for the compiled result and
+// gpu_graph.h for execution).
+//
+// A pass declares, by name, each resource it touches and *how* (an Access from access.h), plus an
+// execute callback that records its dispatches. It never records a barrier: the graph derives
+// all of them. Passes run in declaration order; a pass may only read what an earlier pass wrote
+// in the same frame, except
+//   - imported resources declared as holding valid contents at frame start, and
+//   - history reads, which see what the resource held at the end of the previous frame (on the
+//     first frame the graph clears it to zero first, so nobody reads garbage).
+// Passes whose results nothing uses are culled unless marked side_effect(). Passes marked
+// run_once() (noise baking) execute on the first frame only; their outputs must be imported
+// (persistent) resources.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "graph/access.h"
+#include "graph/resource_desc.h"
+
+namespace nimbus {
+
+class PassContext;
+
+// The graph's errors: bad declarations, named by pass and resource.
+class GraphError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class ResourceKind : uint8_t {
+  Transient,  // created by the graph, contents live within one frame, may share memory
+  Imported,   // owned outside the graph (noise volumes, readback buffers), persists across frames
+  History,    // two images that swap roles each frame: this frame's write is next frame's read
+};
+
+// Which of a history resource's two images an access means. Other resources only use Current.
+enum class HistorySlot : uint8_t { Current, Previous };
+
+struct ImageHandle {
+  uint32_t index = UINT32_MAX;
+  bool valid() const { return index != UINT32_MAX; }
+  bool operator==(const ImageHandle&) const = default;
+};
+struct BufferHandle {
+  uint32_t index = UINT32_MAX;
+  bool valid() const { return index != UINT32_MAX; }
+  bool operator==(const BufferHandle&) const = default;
+};
+
+struct ResourceDecl {
+  std::string name;
+  bool is_image = true;
+  ImageDesc image;
+  BufferDesc buffer;
+  ResourceKind kind = ResourceKind::Transient;
+  // Imported only: the access the contents were left in before the first frame; nullopt means
+  // the contents are undefined and the first use must write.
+  std::optional<Access> imported_state;
+  bool output = false;                 // keeps its writers alive
+  std::optional<Access> final_access;  // transition to this at the end of every frame
+};
+
+struct AccessDecl {
+  uint32_t resource;
+  HistorySlot slot;
+  Access access;
+};
+
+struct PassDecl {
+  std::string name;
+  std::vector<AccessDecl> accesses;
+  std::function<void(PassContext&)> execute;
+  bool side_effect = false;
+  bool run_once = false;
+};
+
+class RenderGraph;
+
+// Returned by RenderGraph::add_pass; chains the declarations of one pass.
+class PassBuilder {
+ public:
+  PassBuilder(RenderGraph& graph, uint32_t pass) : graph_(graph), pass_(pass) {}
+
+  PassBuilder& storage_read(ImageHandle image);
+  PassBuilder& storage_write(ImageHandle image);
+  PassBuilder& storage_read_write(ImageHandle image);
+  PassBuilder& sampled_read(ImageHandle image);
+  PassBuilder& transfer_src(ImageHandle image);
+  PassBuilder& transfer_dst(ImageHandle image);
+  // Reads the previous frame's contents of a history image (sampled or storage read).
+  PassBuilder& history_read(ImageHandle image, Access access = Access::SampledRead);
+
+  PassBuilder& storage_read(BufferHandle buffer);
+  PassBuilder& storage_write(BufferHandle buffer);
+  PassBuilder& storage_read_write(BufferHandle buffer);
+  PassBuilder& uniform_read(BufferHandle buffer);
+  PassBuilder& transfer_src(BufferHandle buffer);
+  PassBuilder& transfer_dst(BufferHandle buffer);
+
+  PassBuilder& side_effect();
+  PassBuilder& run_once();
+  PassBuilder& execute(std::function<void(PassContext&)> callback);
+
+ private:
+  PassBuilder& add(uint32_t resource, bool is_image, HistorySlot slot, Access access);
+  RenderGraph& graph_;
+  uint32_t pass_;
+};
+
+class RenderGraph {
+ public:
+  ImageHandle create_image(std::string name, const ImageDesc& desc);
+  BufferHandle create_buffer(std::string name, const BufferDesc& desc);
+  ImageHandle create_history_image(std::string name, const ImageDesc& desc);
+  // `state`: how the contents were last used before the graph runs (nullopt: undefined).
+  ImageHandle import_image(std::string name, const ImageDesc& desc,
+                           std::optional<Access> state = std::nullopt);
+  BufferHandle import_buffer(std::string name, const BufferDesc& desc,
+                             std::optional<Access> state = std::nullopt);
+
+  // Marks a result the frame exists to produce; `final_access` (HostRead for readback buffers,
+  // Present for swapchain images, SampledRead for textures other graphs sample) is transitioned
+  // to after the last pass of every frame.
+  void mark_output(ImageHandle image, std::optional<Access> final_access = std::nullopt);
+  void mark_output(BufferHandle buffer, std::optional<Access> final_access = std::nullopt);
+
+  PassBuilder add_pass(std::string name);
+
+  const std::vector<PassDecl>& passes() const { return passes_; }
+  const std::vector<ResourceDecl>& resources() const { return resources_; }
+  const ResourceDecl& resource(uint32_t index) const { return resources_.at(index); }
+  // Pass index by name, or -1.
+  int find_pass(const std::string& name) const;
+  int find_resource(const std::string& name) const;
+
+  // Vulkan usage flags implied by every access declared on the resource.
+  VkImageUsageFlags image_usage(uint32_t resource) const;
+  VkBufferUsageFlags buffer_usage(uint32_t resource) const;
+
+ private:
+  friend class PassBuilder;
+  uint32_t add_resource(ResourceDecl decl);
+  void mark_output(uint32_t resource, bool is_image, std::optional<Access> final_access);
+  std::vector<ResourceDecl> resources_;
+  std::vector<PassDecl> passes_;
+};
+
+}  // namespace nimbus

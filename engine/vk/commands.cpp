@@ -1,0 +1,53 @@
+#include "vk/commands.h"
+
+#include "vk/check.h"
+#include "vk/context.h"
+
+namespace nimbus {
+
+CommandRunner::CommandRunner(const Context& context) : context_(context) {
+  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pool_info.queueFamilyIndex = context.queue_family();
+  NIMBUS_VK(vkCreateCommandPool(context.device(), &pool_info, nullptr, &pool_));
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = pool_;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  NIMBUS_VK(vkAllocateCommandBuffers(context.device(), &alloc, &cmd_));
+  context.set_name(cmd_, VK_OBJECT_TYPE_COMMAND_BUFFER, "frame commands");
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  NIMBUS_VK(vkCreateFence(context.device(), &fence_info, nullptr, &fence_));
+}
+
+CommandRunner::~CommandRunner() {
+  vkDestroyFence(context_.device(), fence_, nullptr);
+  vkDestroyCommandPool(context_.device(), pool_, nullptr);
+}
+
+VkCommandBuffer CommandRunner::begin() {
+  NIMBUS_VK(vkResetCommandBuffer(cmd_, 0));
+  VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  NIMBUS_VK(vkBeginCommandBuffer(cmd_, &info));
+  return cmd_;
+}
+
+void CommandRunner::submit_and_wait(uint64_t timeout_ns) {
+  NIMBUS_VK(vkEndCommandBuffer(cmd_));
+  VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  cmd_info.commandBuffer = cmd_;
+  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &cmd_info;
+  NIMBUS_VK(vkQueueSubmit2(context_.queue(), 1, &submit, fence_));
+  VkResult result = vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, timeout_ns);
+  if (result == VK_TIMEOUT)
+    throw VulkanError("the GPU did not finish a frame within " +
+                          std::to_string(timeout_ns / 1000000000ull) + " s",
+                      result);
+  NIMBUS_VK(result);
+  NIMBUS_VK(vkResetFences(context_.device(), 1, &fence_));
+}
+
+}  // namespace nimbus

@@ -1,0 +1,153 @@
+// The `nimbus` executable as a user runs it: real files out, bad input rejected with one line on
+// stderr, exit code 2 and no file left behind. Renders run with validation (exit 3 on messages).
+#include <ImfChannelList.h>
+#include <ImfRgbaFile.h>
+#include <gtest/gtest.h>
+#include <stb_image.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult nimbus(const std::string& args) {
+  std::string cmd = std::string(NIMBUS_BINARY) + " " + args + " 2>&1";
+  CommandResult run{-1, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) run.output.append(buf.data(), n);
+  int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+fs::path out_dir() {
+  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "cli";
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path fresh(const std::string& name) {
+  fs::path p = out_dir() / name;
+  fs::remove(p);
+  return p;
+}
+
+bool only_expected_files(const std::vector<std::string>& allowed) {
+  for (const auto& e : fs::directory_iterator(out_dir())) {
+    std::string name = e.path().filename().string();
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      ADD_FAILURE() << "unexpected file " << name;
+      return false;
+    }
+  }
+  return true;
+}
+
+size_t line_count(const std::string& s) {
+  return std::count(s.begin(), s.end(), '\n');
+}
+
+TEST(Cli, RenderWritesAn8BitSrgbPng) {
+  fs::path png = fresh("frame.png");
+  CommandResult r =
+      nimbus("render --validation --width 64 --height 36 --frames 2 --out " + png.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  int w, h, n;
+  unsigned char* pixels = stbi_load(png.c_str(), &w, &h, &n, 0);
+  ASSERT_NE(pixels, nullptr);
+  EXPECT_EQ(w, 64);
+  EXPECT_EQ(h, 36);
+  EXPECT_EQ(n, 4);
+  stbi_image_free(pixels);
+  std::ifstream in(png, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(bytes.find("sRGB"), std::string::npos);
+  EXPECT_EQ(bytes[24], 8) << "bit depth";
+}
+
+TEST(Cli, RenderWritesAHalfFloatRgbaExr) {
+  fs::path exr = fresh("frame.exr");
+  CommandResult r =
+      nimbus("render --validation --width 48 --height 30 --frames 2 --out " + exr.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Imf::RgbaInputFile file(exr.c_str());
+  Imath::Box2i box = file.dataWindow();
+  EXPECT_EQ(box.max.x - box.min.x + 1, 48);
+  EXPECT_EQ(box.max.y - box.min.y + 1, 30);
+  for (const char* c : {"R", "G", "B", "A"}) {
+    ASSERT_NE(file.header().channels().findChannel(c), nullptr);
+    EXPECT_EQ(file.header().channels().findChannel(c)->type, Imf::HALF);
+  }
+  std::vector<Imf::Rgba> px(48 * 30);
+  file.setFrameBuffer(px.data(), 1, 48);
+  file.readPixels(box.min.y, box.max.y);
+  float sky_blue = px[5].b;  // top row: linear HDR sky, not tonemapped, not clamped
+  EXPECT_GT(sky_blue, 0.2f);
+  EXPECT_EQ(float(px[5].a), 1.0f);
+}
+
+struct BadInput {
+  std::string name;
+  std::string args;
+  std::string message;  // expected part of the one-line error
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, OneLineErrorExitCode2AndNoFile) {
+  fs::path bad_json = out_dir() / "bad.json";
+  std::ofstream(bad_json) << "{\"sun\": {\"elevation_deg\": 500}}";
+  fs::path broken_json = out_dir() / "broken.json";
+  std::ofstream(broken_json) << "{\"sun\": ";
+  fs::path png = fresh("never.png");
+  std::string args = GetParam().args;
+  for (auto [from, to] : {std::pair<std::string, std::string>{"BAD_JSON", bad_json.string()},
+                          {"BROKEN_JSON", broken_json.string()},
+                          {"OUT", png.string()}})
+    if (auto pos = args.find(from); pos != std::string::npos) args.replace(pos, from.size(), to);
+  CommandResult r = nimbus(args);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(line_count(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find(GetParam().message), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(png));
+  only_expected_files({"frame.png", "frame.exr", "bad.json", "broken.json"});
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInput,
+    ::testing::Values(BadInput{"unknown_flag", "render --bogus --out OUT", "--bogus"},
+                      BadInput{"zero_width", "render --width 0 --out OUT", "--width"},
+                      BadInput{"absurd_height", "render --height 20000 --out OUT", "--height"},
+                      BadInput{"non_numeric_width", "render --width abc --out OUT", "--width"},
+                      BadInput{"zero_frames", "render --frames 0 --out OUT", "--frames"},
+                      BadInput{"missing_scene", "render --scene /nonexistent/scene.json --out OUT",
+                               "/nonexistent/scene.json"},
+                      BadInput{"out_of_range_key", "render --scene BAD_JSON --out OUT",
+                               "'sun.elevation_deg' = 500 is outside [-10, 90]"},
+                      BadInput{"broken_json", "render --scene BROKEN_JSON --out OUT",
+                               "invalid JSON"},
+                      BadInput{"missing_out_folder", "render --out /nonexistent-folder/x.png",
+                               "output folder '/nonexistent-folder' does not exist"},
+                      BadInput{"unknown_extension", "render --out OUT.jpg", "unknown extension"},
+                      BadInput{"unknown_command", "frobnicate", "unknown command 'frobnicate'"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
+TEST(Cli, HelpExitsZero) {
+  CommandResult r = nimbus("render --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--frames"), std::string::npos) << r.output;
+}
+
+}  // namespace

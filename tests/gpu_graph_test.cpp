@@ -1,0 +1,249 @@
+// Real multi-pass graphs on the GPU (lavapipe in CI) with synchronization validation on: mixed
+// storage and sampled use, an aliased pair of transients, a history image across frames. The
+// numbers that come back are checked exactly.
+#include <nimbus_test_shaders.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "gpu_test_support.h"
+#include "graph/gpu_graph.h"
+#include "renderer/offscreen_renderer.h"
+#include "test_params.h"
+#include "vk/check.h"
+#include "vk/commands.h"
+
+namespace nimbus {
+namespace {
+
+using testing::validated_context;
+using testing::ValidationGuard;
+
+constexpr uint32_t W = 37, H = 23;  // not multiples of the 8x8 tile, to test the bounds checks
+
+struct TestRig {
+  const Context& context = validated_context();
+  Allocator allocator{context};
+  Samplers samplers{context};
+  PipelineCache pipelines{context, &nimbus::test_shaders::spirv};
+  CommandRunner commands{context};
+};
+
+ImageDesc rgba32f() {
+  return {.width = W, .height = H, .format = VK_FORMAT_R32G32B32A32_SFLOAT};
+}
+
+gpu::TestParams params(float v) {
+  return {glm::vec4(v), W, H};
+}
+
+// Six passes: fill a; b = a + 10 (sampled); fill c (aliases a); d = b + c (storage + sampled);
+// history += d; readback of the history. Per frame f: a = f+1, c = 100 (f+1), so
+// d = 101 f + 111 and after n frames the history holds sum_{f<n} d.
+struct SumGraph {
+  ImageHandle a, b, c, d, history;
+  BufferHandle readback;
+  RenderGraph graph;
+
+  explicit SumGraph(PipelineCache& pipelines) {
+    a = graph.create_image("a", rgba32f());
+    b = graph.create_image("b", rgba32f());
+    c = graph.create_image("c", rgba32f());
+    d = graph.create_image("d", rgba32f());
+    history = graph.create_history_image("sum", rgba32f());
+    readback = graph.import_buffer("readback", {VkDeviceSize(W) * H * 16});
+    const auto& fill =
+        pipelines.get("test_fill", {{BindingType::StorageImage}, sizeof(gpu::TestParams)});
+    const auto& add = pipelines.get(
+        "test_add_sampled",
+        {{BindingType::SampledImage, BindingType::StorageImage}, sizeof(gpu::TestParams)});
+    const auto& combine = pipelines.get(
+        "test_combine",
+        {{BindingType::StorageImage, BindingType::SampledImage, BindingType::StorageImage},
+         sizeof(gpu::TestParams)});
+    const auto& sum = pipelines.get(
+        "test_history_sum",
+        {{BindingType::SampledImage, BindingType::StorageImage, BindingType::StorageImage},
+         sizeof(gpu::TestParams)});
+    const uint32_t gx = PassContext::groups(W, NIMBUS_TILE),
+                   gy = PassContext::groups(H, NIMBUS_TILE);
+    ImageHandle a_ = a, b_ = b, c_ = c, d_ = d, h_ = history;
+    graph.add_pass("fill a").storage_write(a).execute([=, &fill](PassContext& ctx) {
+      ctx.dispatch(fill, {Bind::storage(a_)}, params(float(ctx.frame() + 1)), gx, gy);
+    });
+    graph.add_pass("b = a + 10")
+        .sampled_read(a)
+        .storage_write(b)
+        .execute([=, &add](PassContext& ctx) {
+          ctx.dispatch(add, {Bind::sampled(a_, SamplerKind::NearestClamp), Bind::storage(b_)},
+                       params(10), gx, gy);
+        });
+    graph.add_pass("fill c").storage_write(c).execute([=, &fill](PassContext& ctx) {
+      ctx.dispatch(fill, {Bind::storage(c_)}, params(100.0f * float(ctx.frame() + 1)), gx, gy);
+    });
+    graph.add_pass("d = b + c")
+        .storage_read(b)
+        .sampled_read(c)
+        .storage_write(d)
+        .execute([=, &combine](PassContext& ctx) {
+          ctx.dispatch(combine, {Bind::storage(b_), Bind::sampled(c_), Bind::storage(d_)},
+                       params(0), gx, gy);
+        });
+    graph.add_pass("sum += d")
+        .history_read(history)
+        .storage_read(d)
+        .storage_write(history)
+        .execute([=, &sum](PassContext& ctx) {
+          ctx.dispatch(sum, {Bind::history(h_), Bind::storage(d_), Bind::storage(h_)}, params(0),
+                       gx, gy);
+        });
+    graph.add_pass("readback")
+        .transfer_src(history)
+        .transfer_dst(readback)
+        .execute([=, this](PassContext& ctx) {
+          VkBufferImageCopy region{};
+          region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+          region.imageExtent = {W, H, 1};
+          vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(h_).image(),
+                                 access_info(Access::TransferSrc).layout,
+                                 ctx.buffer(readback).buffer(), 1, &region);
+        });
+    graph.mark_output(readback, Access::HostRead);
+  }
+};
+
+std::vector<float> run_sum_graph(TestRig& rig, uint32_t frames, bool aliasing,
+                                 Plan* plan_out = nullptr) {
+  SumGraph sum(rig.pipelines);
+  Buffer readback(rig.context, rig.allocator, VkDeviceSize(W) * H * 16,
+                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostReadback, "readback");
+  BufferHandle readback_handle = sum.readback;
+  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, std::move(sum.graph));
+  gpu.bind_import(readback_handle, readback);
+  gpu.build({.aliasing = aliasing});
+  for (uint32_t f = 0; f < frames; ++f) {
+    gpu.record(rig.commands.begin(), f);
+    rig.commands.submit_and_wait();
+  }
+  if (plan_out) *plan_out = gpu.plan();
+  std::vector<float> out(size_t(W) * H * 4);
+  std::memcpy(out.data(), readback.mapped(), out.size() * sizeof(float));
+  return out;
+}
+
+float expected_sum(uint32_t frames) {
+  float total = 0;
+  for (uint32_t f = 0; f < frames; ++f) total += 101.0f * f + 111.0f;
+  return total;
+}
+
+TEST(GpuGraph, SixPassGraphWithAliasingAndHistoryComputesExactSums) {
+  ValidationGuard guard;
+  TestRig rig;
+  Plan plan;
+  std::vector<float> result = run_sum_graph(rig, 3, true, &plan);
+  // The graph really aliased a and c (a's last use is "b = a + 10", c's first "fill c").
+  ASSERT_EQ(plan.slots.size(), 3u) << "expected a/c sharing, b and d alone";
+  bool shared = false;
+  for (const MemorySlot& s : plan.slots) shared = shared || s.resources.size() == 2;
+  EXPECT_TRUE(shared);
+  const float want = expected_sum(3);  // 111 + 212 + 313 = 636
+  ASSERT_EQ(want, 636.0f);
+  for (size_t i = 0; i < result.size(); ++i)
+    ASSERT_EQ(result[i], want) << "texel " << i / 4 << " channel " << i % 4;
+}
+
+TEST(GpuGraph, FirstFrameHistoryIsClearedNotGarbage) {
+  ValidationGuard guard;
+  TestRig rig;
+  std::vector<float> result = run_sum_graph(rig, 1, true);
+  for (float v : result) ASSERT_EQ(v, 111.0f);
+}
+
+TEST(GpuGraph, AliasingDoesNotChangeResults) {
+  ValidationGuard guard;
+  TestRig rig;
+  EXPECT_EQ(run_sum_graph(rig, 4, true), run_sum_graph(rig, 4, false));
+}
+
+TEST(GpuGraph, PassUsingAnUndeclaredResourceIsRejected) {
+  ValidationGuard guard;
+  TestRig rig;
+  RenderGraph graph;
+  ImageHandle a = graph.create_image("a", rgba32f());
+  ImageHandle b = graph.create_image("b", rgba32f());
+  const auto& fill =
+      rig.pipelines.get("test_fill", {{BindingType::StorageImage}, sizeof(gpu::TestParams)});
+  graph.add_pass("writes a").storage_write(a);
+  graph.add_pass("sneaky").storage_write(b).execute([&](PassContext& ctx) {
+    ctx.dispatch(fill, {Bind::storage(a)}, params(1), 1, 1);  // a is not declared here
+  });
+  graph.mark_output(a);
+  graph.mark_output(b);
+  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, std::move(graph));
+  gpu.build();
+  VkCommandBuffer cmd = rig.commands.begin();
+  EXPECT_THROW(gpu.record(cmd, 0), std::logic_error);
+  rig.commands.submit_and_wait();
+}
+
+// The guard above is only worth something if the layer catches what a missing graph barrier
+// would cause. Remove the one barrier between a storage write and a storage read (no layout
+// change involved, so only synchronization validation can see it) and expect a report.
+void run_copy_graph(TestRig& rig, bool strip_barrier) {
+  RenderGraph graph;
+  ImageHandle a = graph.create_image("a", rgba32f());
+  ImageHandle b = graph.create_image("b", rgba32f());
+  const auto& fill =
+      rig.pipelines.get("test_fill", {{BindingType::StorageImage}, sizeof(gpu::TestParams)});
+  const auto& copy = rig.pipelines.get(
+      "test_copy_storage",
+      {{BindingType::StorageImage, BindingType::StorageImage}, sizeof(gpu::TestParams)});
+  graph.add_pass("fill a").storage_write(a).execute(
+      [&](PassContext& ctx) { ctx.dispatch(fill, {Bind::storage(a)}, params(1), 5, 3); });
+  graph.add_pass("copy a to b").storage_read(a).storage_write(b).execute([&](PassContext& ctx) {
+    ctx.dispatch(copy, {Bind::storage(a), Bind::storage(b)}, params(0), 5, 3);
+  });
+  graph.mark_output(b);
+  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, std::move(graph));
+  gpu.build();
+  if (strip_barrier) {
+    std::vector<Barrier>& barriers = gpu.plan_for_testing().frames[0].steps[1].barriers;
+    ASSERT_EQ(barriers[0].resource, a.index);
+    ASSERT_EQ(barriers[0].old_layout, barriers[0].new_layout);
+    barriers.erase(barriers.begin());
+  }
+  gpu.record(rig.commands.begin(), 0);
+  rig.commands.submit_and_wait();
+}
+
+TEST(GpuGraph, SynchronizationValidationCatchesAMissingGraphBarrier) {
+  TestRig rig;
+  uint32_t before = rig.context.validation_message_count();
+  run_copy_graph(rig, false);
+  EXPECT_EQ(rig.context.validation_message_count(), before);
+  std::fprintf(stderr, "(a READ_AFTER_WRITE hazard report is expected below)\n");
+  run_copy_graph(rig, true);
+  EXPECT_GT(rig.context.validation_message_count(), before);
+}
+
+TEST(GpuGraph, OffscreenFrameHasSkyAboveGround) {
+  ValidationGuard guard;
+  RenderRequest request{.scene = default_scene(), .width = 96, .height = 54, .frames = 3};
+  RenderResult ldr = render_offscreen(validated_context(), request);
+  ASSERT_EQ(ldr.ldr.size(), 96u * 54 * 4);
+  auto pixel = [&](uint32_t x, uint32_t y, int c) { return ldr.ldr[(y * 96 + x) * 4 + c]; };
+  // Top row: blue dominates; bottom row (ground): grey, darker blue.
+  EXPECT_GT(pixel(10, 0, 2), pixel(10, 0, 0) + 20);
+  EXPECT_GT(pixel(10, 0, 2), pixel(10, 53, 2));
+  EXPECT_EQ(pixel(10, 0, 3), 255);
+
+  request.output = FrameOutput::Hdr;
+  RenderResult hdr = render_offscreen(validated_context(), request);
+  ASSERT_EQ(hdr.hdr.size(), 96u * 54 * 4);
+  // The tonemap pass is culled when only HDR is read back.
+  EXPECT_NE(hdr.plan.find("culled: 'tonemap'"), std::string::npos) << hdr.plan;
+}
+
+}  // namespace
+}  // namespace nimbus

@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "io/scene.h"
+
+namespace nimbus {
+namespace {
+
+std::string error_of(const std::string& json) {
+  try {
+    parse_scene(json, "test.json");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scene, MissingKeysTakeTheDocumentedDefaults) {
+  Scene s = parse_scene(R"({"sun": {"elevation_deg": 5}})", "test.json");
+  EXPECT_FLOAT_EQ(s.sun.elevation_deg, 5);
+  // Every key's default is inside its own range.
+  for (const SceneKey& k : scene_keys()) {
+    EXPECT_GE(k.default_value, k.min) << k.key;
+    EXPECT_LE(k.default_value, k.max) << k.key;
+  }
+  EXPECT_FLOAT_EQ(s.camera.fov_deg, 60);
+  EXPECT_FLOAT_EQ(s.tonemap.exposure, 1);
+}
+
+TEST(Scene, ErrorsNameTheFileTheKeyAndTheRange) {
+  EXPECT_EQ(error_of(R"({"sun": {"elevaton_deg": 5}})"),
+            "test.json: unknown key 'sun.elevaton_deg'");
+  EXPECT_EQ(error_of(R"({"sun": {"elevation_deg": 120}})"),
+            "test.json: key 'sun.elevation_deg' = 120 is outside [-10, 90] (degrees)");
+  EXPECT_EQ(error_of(R"({"camera": {"fov_deg": "wide"}})"),
+            "test.json: key 'camera.fov_deg' must be a number, not string");
+  EXPECT_EQ(error_of(R"({"camera": 3})"), "test.json: key 'camera' must be an object");
+  EXPECT_EQ(error_of(R"([1, 2])"), "test.json: a scene must be a JSON object");
+  EXPECT_EQ(error_of(R"({"description": 7})"), "test.json: key 'description' must be a string");
+  EXPECT_NE(error_of("{\"sun\": {").find("test.json: invalid JSON: parse error at line 1"),
+            std::string::npos)
+      << error_of("{\"sun\": {");
+}
+
+TEST(Scene, MissingFileIsAClearError) {
+  try {
+    load_scene("/nonexistent/scene.json");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "cannot open scene file '/nonexistent/scene.json'");
+  }
+}
+
+TEST(Scene, EveryShippedSceneLoads) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(NIMBUS_SOURCE_DIR "/scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_NO_THROW(load_scene(entry.path())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 1);
+  EXPECT_NO_THROW(default_scene());
+}
+
+TEST(Scene, KeyTableRendersAsMarkdown) {
+  std::string md = scene_keys_markdown();
+  for (const SceneKey& k : scene_keys()) EXPECT_NE(md.find("`" + k.key + "`"), std::string::npos);
+}
+
+TEST(Scene, DocsScenesPageHasTheCurrentKeyTable) {
+  std::ifstream in(NIMBUS_SOURCE_DIR "/docs/scenes.md");
+  std::string page((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(page.find(scene_keys_markdown()), std::string::npos)
+      << "docs/scenes.md is out of date: regenerate its table with `nimbus scene-keys`";
+}
+
+}  // namespace
+}  // namespace nimbus

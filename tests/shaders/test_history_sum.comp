@@ -1,0 +1,13 @@
+#version 460
+// history = previous history + current
+#include "test_params.h"
+layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
+layout(set = 0, binding = 0) uniform sampler2D previous;
+layout(set = 0, binding = 1, rgba32f) uniform readonly image2D current;
+layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D history;
+layout(push_constant) uniform Push { TestParams p; };
+void main() {
+  ivec2 q = ivec2(gl_GlobalInvocationID.xy);
+  if (q.x < int(p.width) && q.y < int(p.height))
+    imageStore(history, q, texelFetch(previous, q, 0) + imageLoad(current, q));
+}
