@@ -58,12 +58,20 @@ add_library(nimbus_engine STATIC
   engine/graph/render_graph.cpp
   engine/graph/plan.cpp
   engine/graph/gpu_graph.cpp
+  engine/io/atomic_file.cpp
   engine/io/image_writer.cpp
   engine/io/scene.cpp
+  engine/io/texture_files.cpp
   engine/renderer/frame_graph.cpp
-  engine/renderer/offscreen_renderer.cpp
-  passes/placeholder_sky_pass.cpp
-  passes/blur_pass.cpp
+  engine/renderer/frame_params.cpp
+  engine/renderer/renderer.cpp
+  passes/noise_bake_pass.cpp
+  passes/texture_transfer_pass.cpp
+  passes/weather_pass.cpp
+  passes/frame_params_pass.cpp
+  passes/sky_pass.cpp
+  passes/cloud_trace_pass.cpp
+  passes/composite_pass.cpp
   passes/accumulate_pass.cpp
   passes/tonemap_pass.cpp
   passes/readback_pass.cpp)

@@ -1,7 +1,9 @@
-// The passes Nimbus's frames are made of. Each add_*_pass function lives in its own file next to
-// nothing else: it declares what the pass reads and writes and records its dispatch; the graph
-// does the rest (barriers, layouts, memory).
+// The passes a Nimbus frame is made of. Each add_*_pass function lives in its own file: it
+// declares what the pass reads and writes and records its dispatch; the graph does the rest
+// (barriers, layouts, memory, culling).
 #pragma once
+
+#include <functional>
 
 #include "graph/render_graph.h"
 #include "shared/gpu_params.h"
@@ -9,23 +11,67 @@
 
 namespace nimbus {
 
-// Placeholder sky (until the cloud model): writes a new HDR image. `params.jitter` is replaced
-// per frame by a Halton (2, 3) sub-pixel offset.
-ImageHandle add_placeholder_sky_pass(RenderGraph& graph, PipelineCache& pipelines,
-                                     const gpu::SkyParams& params);
+// The cloud model's persistent textures, imported into the graph.
+struct CloudTextureHandles {
+  ImageHandle base;     // 128^3 RGBA8 with mips: Perlin-Worley + Worley fBm
+  ImageHandle detail;   // 32^3 RGBA8 with mips: Worley fBm
+  ImageHandle noise2d;  // 256^2 RGBA8: curl (RG), cirrus (B)
+  ImageHandle weather;  // coverage, precipitation, type
+};
 
-// 3x3 tent blur of `source` (sampled) into a new transient image of the same description.
-ImageHandle add_blur_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle source);
+// Bakes the three noise textures and their mip chains (run once, on the first frame).
+void add_noise_bake_passes(RenderGraph& graph, PipelineCache& pipelines,
+                           const CloudTextureHandles& textures);
+
+// Copies buffers (each holding every mip level, level 0 first) into images: loaded noise files
+// and weather-map images (run once).
+void add_upload_pass(RenderGraph& graph, const std::string& name, ImageHandle image,
+                     BufferHandle staging);
+
+// Copies every mip level of `image` into the imported host-visible `buffer` (saving noise).
+void add_download_pass(RenderGraph& graph, const std::string& name, ImageHandle image,
+                       BufferHandle buffer);
+
+// Generates the weather map from tiling noise (run once).
+void add_weather_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle weather,
+                      const gpu::WeatherParams& params);
+
+// Uploads this frame's FrameParams into a uniform buffer, which it returns.
+BufferHandle add_frame_params_pass(RenderGraph& graph,
+                                   std::function<gpu::FrameParams(uint64_t frame)> params);
+
+// Sky, sun disc, ground and cirrus into a new HDR image.
+ImageHandle add_sky_pass(RenderGraph& graph, PipelineCache& pipelines, BufferHandle frame_params,
+                         const CloudTextureHandles& textures, uint32_t width, uint32_t height);
+
+struct CloudTraceOutputs {
+  ImageHandle clouds;  // rgb in-scattered light, a = 1 - transmittance
+  ImageHandle debug;   // density, transmittance, steps, light optical depth
+};
+
+// The cloud march; adds its work to `counters` (cleared by add_clear_counters_pass).
+CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, PipelineCache& pipelines,
+                                       BufferHandle frame_params,
+                                       const CloudTextureHandles& textures, BufferHandle counters,
+                                       uint32_t width, uint32_t height);
+
+void add_clear_counters_pass(RenderGraph& graph, BufferHandle counters);
+
+// Clouds over sky, or a debug view, into a new HDR image.
+ImageHandle add_composite_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle sky,
+                               const CloudTraceOutputs& clouds, const CloudTextureHandles& textures,
+                               uint32_t debug_view);
 
 // Running mean over frames of `current` into a history image, which it returns.
 ImageHandle add_accumulate_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle current);
 
-// Exposure + Hable filmic + sRGB of `hdr` into a new RGBA8 image.
+// Exposure + Hable filmic + sRGB of `hdr` into a new RGBA8 image; `raw` skips the curve.
 ImageHandle add_tonemap_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle hdr,
-                             float exposure);
+                             float exposure, bool raw);
 
-// Copies `image` into the imported host-visible `buffer` and marks the buffer as the frame's
-// output, read by the host after the frame.
+// Copies `image` (level 0) or `source` buffer into the imported host-visible `buffer` and marks
+// the buffer as the frame's output, read by the host after the frame.
 void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffer);
+void add_buffer_readback_pass(RenderGraph& graph, BufferHandle source, BufferHandle buffer);
 
 }  // namespace nimbus

@@ -19,4 +19,17 @@ void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffe
       });
 }
 
+void add_buffer_readback_pass(RenderGraph& graph, BufferHandle source, BufferHandle buffer) {
+  const VkDeviceSize size = graph.resource(source.index).buffer.size;
+  graph.mark_output(buffer, Access::HostRead);
+  graph.add_pass("readback " + graph.resource(source.index).name)
+      .transfer_src(source)
+      .transfer_dst(buffer)
+      .execute([=](PassContext& ctx) {
+        VkBufferCopy region{0, 0, size};
+        vkCmdCopyBuffer(ctx.cmd(), ctx.buffer(source).buffer(), ctx.buffer(buffer).buffer(), 1,
+                        &region);
+      });
+}
+
 }  // namespace nimbus

@@ -4,7 +4,7 @@
 namespace nimbus {
 
 ImageHandle add_tonemap_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle hdr,
-                             float exposure) {
+                             float exposure, bool raw) {
   const ImageDesc hdr_desc = graph.resource(hdr.index).image;
   ImageHandle ldr = graph.create_image(
       "ldr",
@@ -12,13 +12,13 @@ ImageHandle add_tonemap_pass(RenderGraph& graph, PipelineCache& pipelines, Image
   const ComputePipeline& pipeline = pipelines.get(
       "tonemap",
       {{BindingType::SampledImage, BindingType::StorageImage}, sizeof(gpu::TonemapParams)});
-  graph.add_pass("tonemap").sampled_read(hdr).storage_write(ldr).execute(
-      [=, &pipeline](PassContext& ctx) {
-        gpu::TonemapParams p{exposure, 11.2f, hdr_desc.width, hdr_desc.height};
-        ctx.dispatch(pipeline, {Bind::sampled(hdr), Bind::storage(ldr)}, p,
-                     PassContext::groups(hdr_desc.width, NIMBUS_TILE),
-                     PassContext::groups(hdr_desc.height, NIMBUS_TILE));
-      });
+  graph.add_pass("tonemap").sampled_read(hdr).storage_write(ldr).execute([=, &pipeline](
+                                                                             PassContext& ctx) {
+    gpu::TonemapParams p{exposure, 11.2f, hdr_desc.width, hdr_desc.height, raw ? 1u : 0u, 0, 0, 0};
+    ctx.dispatch(pipeline, {Bind::sampled(hdr), Bind::storage(ldr)}, p,
+                 PassContext::groups(hdr_desc.width, NIMBUS_TILE),
+                 PassContext::groups(hdr_desc.height, NIMBUS_TILE));
+  });
   return ldr;
 }
 

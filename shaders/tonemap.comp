@@ -11,6 +11,7 @@ layout(push_constant) uniform Push { TonemapParams p; };
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (pixel.x >= int(p.width) || pixel.y >= int(p.height)) return;
-  vec3 color = texelFetch(hdr, pixel, 0).rgb * p.exposure;
-  imageStore(ldr, pixel, vec4(linear_to_srgb(hable_tonemap(color, p.white_point)), 1.0));
+  vec3 color = texelFetch(hdr, pixel, 0).rgb;
+  if (p.raw == 0u) color = hable_tonemap(color * p.exposure, p.white_point);
+  imageStore(ldr, pixel, vec4(linear_to_srgb(color), 1.0));
 }

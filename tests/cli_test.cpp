@@ -111,10 +111,13 @@ TEST_P(CliBadInput, OneLineErrorExitCode2AndNoFile) {
   std::ofstream(bad_json) << "{\"sun\": {\"elevation_deg\": 500}}";
   fs::path broken_json = out_dir() / "broken.json";
   std::ofstream(broken_json) << "{\"sun\": ";
+  fs::path weather_json = out_dir() / "weather.json";
+  std::ofstream(weather_json) << "{\"weather\": {\"image\": \"no-such-map.png\"}}";
   fs::path png = fresh("never.png");
   std::string args = GetParam().args;
   for (auto [from, to] : {std::pair<std::string, std::string>{"BAD_JSON", bad_json.string()},
                           {"BROKEN_JSON", broken_json.string()},
+                          {"WEATHER_JSON", weather_json.string()},
                           {"OUT", png.string()}})
     if (auto pos = args.find(from); pos != std::string::npos) args.replace(pos, from.size(), to);
   CommandResult r = nimbus(args);
@@ -122,26 +125,35 @@ TEST_P(CliBadInput, OneLineErrorExitCode2AndNoFile) {
   EXPECT_EQ(line_count(r.output), 1u) << r.output;
   EXPECT_NE(r.output.find(GetParam().message), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(png));
-  only_expected_files({"frame.png", "frame.exr", "bad.json", "broken.json"});
+  only_expected_files({"frame.png", "frame.exr", "bad.json", "broken.json", "weather.json"});
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliBadInput,
-    ::testing::Values(BadInput{"unknown_flag", "render --bogus --out OUT", "--bogus"},
-                      BadInput{"zero_width", "render --width 0 --out OUT", "--width"},
-                      BadInput{"absurd_height", "render --height 20000 --out OUT", "--height"},
-                      BadInput{"non_numeric_width", "render --width abc --out OUT", "--width"},
-                      BadInput{"zero_frames", "render --frames 0 --out OUT", "--frames"},
-                      BadInput{"missing_scene", "render --scene /nonexistent/scene.json --out OUT",
-                               "/nonexistent/scene.json"},
-                      BadInput{"out_of_range_key", "render --scene BAD_JSON --out OUT",
-                               "'sun.elevation_deg' = 500 is outside [-10, 90]"},
-                      BadInput{"broken_json", "render --scene BROKEN_JSON --out OUT",
-                               "invalid JSON"},
-                      BadInput{"missing_out_folder", "render --out /nonexistent-folder/x.png",
-                               "output folder '/nonexistent-folder' does not exist"},
-                      BadInput{"unknown_extension", "render --out OUT.jpg", "unknown extension"},
-                      BadInput{"unknown_command", "frobnicate", "unknown command 'frobnicate'"}),
+    ::testing::Values(
+        BadInput{"unknown_flag", "render --bogus --out OUT", "--bogus"},
+        BadInput{"zero_width", "render --width 0 --out OUT", "--width"},
+        BadInput{"absurd_height", "render --height 20000 --out OUT", "--height"},
+        BadInput{"non_numeric_width", "render --width abc --out OUT", "--width"},
+        BadInput{"zero_frames", "render --frames 0 --out OUT", "--frames"},
+        BadInput{"missing_scene", "render --scene /nonexistent/scene.json --out OUT",
+                 "/nonexistent/scene.json"},
+        BadInput{"out_of_range_key", "render --scene BAD_JSON --out OUT",
+                 "'sun.elevation_deg' = 500 is outside [-10, 90]"},
+        BadInput{"broken_json", "render --scene BROKEN_JSON --out OUT", "invalid JSON"},
+        BadInput{"missing_out_folder", "render --out /nonexistent-folder/x.png",
+                 "output folder '/nonexistent-folder' does not exist"},
+        BadInput{"unknown_extension", "render --out OUT.jpg", "unknown extension"},
+        BadInput{"unknown_command", "frobnicate", "unknown command 'frobnicate'"},
+        BadInput{"unknown_debug_view", "render --debug-view sparkles --out OUT", "--debug-view"},
+        BadInput{"unknown_scene_name", "render --scene nosuchscene --out OUT",
+                 "no shipped scene 'nosuchscene'"},
+        BadInput{"missing_noise_folder", "render --noise /nonexistent-noise --out OUT",
+                 "cannot open noise file '/nonexistent-noise/base.nvol'"},
+        BadInput{"missing_weather_image", "render --scene WEATHER_JSON --out OUT",
+                 "cannot open weather image"},
+        BadInput{"bake_noise_missing_folder", "bake-noise --out /nonexistent-folder",
+                 "output folder '/nonexistent-folder' does not exist"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
 TEST(Cli, HelpExitsZero) {

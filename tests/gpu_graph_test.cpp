@@ -8,7 +8,6 @@
 
 #include "gpu_test_support.h"
 #include "graph/gpu_graph.h"
-#include "renderer/offscreen_renderer.h"
 #include "test_params.h"
 #include "vk/check.h"
 #include "vk/commands.h"
@@ -225,24 +224,6 @@ TEST(GpuGraph, SynchronizationValidationCatchesAMissingGraphBarrier) {
   std::fprintf(stderr, "(a READ_AFTER_WRITE hazard report is expected below)\n");
   run_copy_graph(rig, true);
   EXPECT_GT(rig.context.validation_message_count(), before);
-}
-
-TEST(GpuGraph, OffscreenFrameHasSkyAboveGround) {
-  ValidationGuard guard;
-  RenderRequest request{.scene = default_scene(), .width = 96, .height = 54, .frames = 3};
-  RenderResult ldr = render_offscreen(validated_context(), request);
-  ASSERT_EQ(ldr.ldr.size(), 96u * 54 * 4);
-  auto pixel = [&](uint32_t x, uint32_t y, int c) { return ldr.ldr[(y * 96 + x) * 4 + c]; };
-  // Top row: blue dominates; bottom row (ground): grey, darker blue.
-  EXPECT_GT(pixel(10, 0, 2), pixel(10, 0, 0) + 20);
-  EXPECT_GT(pixel(10, 0, 2), pixel(10, 53, 2));
-  EXPECT_EQ(pixel(10, 0, 3), 255);
-
-  request.output = FrameOutput::Hdr;
-  RenderResult hdr = render_offscreen(validated_context(), request);
-  ASSERT_EQ(hdr.hdr.size(), 96u * 54 * 4);
-  // The tonemap pass is culled when only HDR is read back.
-  EXPECT_NE(hdr.plan.find("culled: 'tonemap'"), std::string::npos) << hdr.plan;
 }
 
 }  // namespace

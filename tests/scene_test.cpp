@@ -23,11 +23,14 @@ TEST(Scene, MissingKeysTakeTheDocumentedDefaults) {
   EXPECT_FLOAT_EQ(s.sun.elevation_deg, 5);
   // Every key's default is inside its own range.
   for (const SceneKey& k : scene_keys()) {
-    EXPECT_GE(k.default_value, k.min) << k.key;
-    EXPECT_LE(k.default_value, k.max) << k.key;
+    if (k.type != SceneKeyType::Number && k.type != SceneKeyType::Integer) continue;
+    EXPECT_GE(k.default_number, k.min) << k.key;
+    EXPECT_LE(k.default_number, k.max) << k.key;
   }
   EXPECT_FLOAT_EQ(s.camera.fov_deg, 60);
   EXPECT_FLOAT_EQ(s.tonemap.exposure, 1);
+  EXPECT_TRUE(s.optimise.early_termination);
+  EXPECT_TRUE(s.weather.image.empty());
 }
 
 TEST(Scene, ErrorsNameTheFileTheKeyAndTheRange) {
@@ -43,6 +46,50 @@ TEST(Scene, ErrorsNameTheFileTheKeyAndTheRange) {
   EXPECT_NE(error_of("{\"sun\": {").find("test.json: invalid JSON: parse error at line 1"),
             std::string::npos)
       << error_of("{\"sun\": {");
+}
+
+TEST(Scene, SwitchesTextAndWholeNumbersAreTyped) {
+  EXPECT_EQ(error_of(R"({"optimise": {"cheap_lighting": 1}})"),
+            "test.json: key 'optimise.cheap_lighting' must be true or false, not number");
+  EXPECT_EQ(error_of(R"({"weather": {"image": 3}})"),
+            "test.json: key 'weather.image' must be a string, not number");
+  EXPECT_EQ(error_of(R"({"march": {"max_steps": 100.5}})"),
+            "test.json: key 'march.max_steps' must be a whole number, not 100.5");
+  Scene s =
+      parse_scene(R"({"optimise": {"cheap_lighting": false}, "weather": {"image": "w.png"}})", "t");
+  EXPECT_FALSE(s.optimise.cheap_lighting);
+  EXPECT_TRUE(s.optimise.cheap_sampling);
+  EXPECT_EQ(s.weather.image, "w.png");
+}
+
+TEST(Scene, RulesAcrossKeysAreChecked) {
+  EXPECT_EQ(error_of(R"({"clouds": {"bottom_km": 3, "top_km": 3.1}})"),
+            "test.json: clouds.top_km (3.1) must be at least 0.2 above clouds.bottom_km (3)");
+  EXPECT_EQ(error_of(R"({"march": {"min_steps": 64, "max_steps": 32}})"),
+            "test.json: march.max_steps (32) must not be below march.min_steps (64)");
+}
+
+TEST(Scene, JsonRoundTripKeepsEveryKey) {
+  Scene s = embedded_scene("sunset");
+  Scene back = parse_scene(scene_to_json(s), "round trip");
+  EXPECT_EQ(scene_to_json(back), scene_to_json(s));
+  EXPECT_FLOAT_EQ(back.sun.elevation_deg, 2.5f);
+}
+
+TEST(Scene, UnknownShippedSceneListsTheShippedOnes) {
+  try {
+    embedded_scene("nope");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("no shipped scene 'nope'; shipped: "), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("cumulus"), std::string::npos);
+  }
+}
+
+TEST(Scene, TheThesisScenesAreShipped) {
+  for (const char* name : {"cumulus", "stratus", "stratocumulus", "rain", "sunset", "cirrus",
+                           "toward-sun", "bench-horizon", "bench-40", "bench-90"})
+    EXPECT_NO_THROW(embedded_scene(name)) << name;
 }
 
 TEST(Scene, MissingFileIsAClearError) {

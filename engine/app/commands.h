@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace nimbus {
 
@@ -26,7 +28,9 @@ struct GpuOptions {
 
 struct RenderOptions {
   GpuOptions gpu;
-  std::string scene;  // empty: the embedded default
+  std::string scene;  // a JSON file or a shipped scene's name; empty: the default (cumulus)
+  std::string noise;  // folder of saved noise volumes; empty: bake
+  std::string debug_view = "none";
   uint32_t width = 1280;
   uint32_t height = 720;
   uint32_t frames = 8;
@@ -35,7 +39,16 @@ struct RenderOptions {
   bool print_plan = false;
 };
 
+struct BakeNoiseOptions {
+  GpuOptions gpu;
+  std::string out;
+};
+
 int run_render(const RenderOptions& options);
+int run_bake_noise(const BakeNoiseOptions& options);
+
+// Debug view names accepted by --debug-view, in NIMBUS_VIEW_* order.
+const std::vector<std::string>& debug_view_names();
 int run_devices(const GpuOptions& options);
 
 }  // namespace nimbus

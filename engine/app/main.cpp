@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
 
   RenderOptions render;
   CLI::App* render_cmd = app.add_subcommand("render", "render frames offscreen and save the last");
-  render_cmd->add_option("--scene", render.scene, "scene JSON file (default: the embedded scene)");
+  render_cmd->add_option("--scene", render.scene,
+                         "scene JSON file, or a shipped scene's name (default: cumulus)");
   render_cmd->add_option("--width", render.width, "image width in pixels")
       ->check(CLI::Range(1u, 16384u))
       ->capture_default_str();
@@ -40,10 +41,22 @@ int main(int argc, char** argv) {
   render_cmd
       ->add_option("--out", render.out, ".png (tonemapped 8-bit sRGB) or .exr (linear half RGBA)")
       ->capture_default_str();
+  render_cmd
+      ->add_option("--debug-view", render.debug_view, "show an intermediate instead of the picture")
+      ->check(CLI::IsMember(debug_view_names()))
+      ->capture_default_str();
+  render_cmd->add_option("--noise", render.noise,
+                         "folder of noise volumes saved by bake-noise (default: bake them)");
   render_cmd->add_flag("--no-aliasing", render.no_aliasing,
                        "give every transient image its own memory");
   render_cmd->add_flag("--print-plan", render.print_plan, "print the compiled render graph");
   add_gpu_options(*render_cmd, render.gpu);
+
+  BakeNoiseOptions bake;
+  CLI::App* bake_cmd = app.add_subcommand("bake-noise", "bake the noise volumes and save them");
+  bake_cmd->add_option("--out", bake.out, "folder to write base.nvol, detail.nvol, noise2d.nvol")
+      ->required();
+  add_gpu_options(*bake_cmd, bake.gpu);
 
   GpuOptions devices;
   CLI::App* devices_cmd =
@@ -59,8 +72,10 @@ int main(int argc, char** argv) {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == name;
     if (!known) {
-      std::fprintf(stderr, "nimbus: unknown command '%s'; commands: render, devices, scene-keys\n",
-                   name.c_str());
+      std::fprintf(
+          stderr,
+          "nimbus: unknown command '%s'; commands: render, bake-noise, devices, scene-keys\n",
+          name.c_str());
       return k_exit_bad_input;
     }
   }
@@ -75,6 +90,7 @@ int main(int argc, char** argv) {
 
   try {
     if (render_cmd->parsed()) return run_render(render);
+    if (bake_cmd->parsed()) return run_bake_noise(bake);
     if (devices_cmd->parsed()) return run_devices(devices);
     if (keys_cmd->parsed()) {
       std::printf("%s", scene_keys_markdown().c_str());

@@ -1,12 +1,14 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/commands.h"
 #include "io/image_writer.h"
 #include "io/scene.h"
-#include "renderer/offscreen_renderer.h"
+#include "renderer/renderer.h"
 #include "vk/context.h"
 
 namespace nimbus {
@@ -33,29 +35,70 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// A scene file, or the name of a shipped scene.
+Scene resolve_scene(const std::string& name) {
+  if (name.empty()) return default_scene();
+  std::error_code ec;
+  if (std::filesystem::exists(name, ec) || name.find('/') != std::string::npos ||
+      name.ends_with(".json"))
+    return load_scene(name);
+  return embedded_scene(name);
+}
+
+int exit_status(const Context& context) {
+  if (uint32_t n = context.validation_message_count()) {
+    std::fprintf(stderr, "nimbus: the validation layer reported %u message(s)\n", n);
+    return k_exit_validation;
+  }
+  return k_exit_ok;
+}
+
 }  // namespace
+
+const std::vector<std::string>& debug_view_names() {
+  static const std::vector<std::string> names = {"none",    "base-noise",   "detail-noise",
+                                                 "weather", "density",      "transmittance",
+                                                 "steps",   "light-density"};
+  return names;
+}
 
 int run_render(const RenderOptions& options) {
   // Everything the user can get wrong is checked before the GPU is touched.
   ImageFileFormat format;
   Scene scene;
+  uint32_t view = 0;
   try {
     format = check_output_path(options.out);
-    scene = options.scene.empty() ? default_scene() : load_scene(options.scene);
+    scene = resolve_scene(options.scene);
+    const auto& views = debug_view_names();
+    view = static_cast<uint32_t>(std::find(views.begin(), views.end(), options.debug_view) -
+                                 views.begin());
   } catch (const std::exception& e) {
     throw InputError(e.what());
   }
 
   Context context({.validation = options.gpu.validation, .device_name = options.gpu.device});
+  Renderer renderer(context);
+  try {
+    if (!options.noise.empty()) renderer.load_noise(options.noise);
+  } catch (const IoError& e) {
+    throw InputError(e.what());
+  }
   RenderRequest request{
-      .scene = scene,
-      .width = options.width,
-      .height = options.height,
+      .frame = {.scene = scene,
+                .width = options.width,
+                .height = options.height,
+                .debug_view = view},
       .frames = options.frames,
       .output = format == ImageFileFormat::Exr ? FrameOutput::Hdr : FrameOutput::Ldr,
       .aliasing = !options.no_aliasing};
   Progress progress(options.frames);
-  RenderResult result = render_offscreen(context, request, std::ref(progress));
+  RenderResult result;
+  try {
+    result = renderer.render(request, std::ref(progress));
+  } catch (const IoError& e) {  // a weather image named by the scene
+    throw InputError(e.what());
+  }
   if (options.print_plan) std::printf("%s", result.plan.c_str());
 
   if (format == ImageFileFormat::Exr)
@@ -64,12 +107,18 @@ int run_render(const RenderOptions& options) {
     write_png(options.out, result.width, result.height, result.ldr);
   std::fprintf(stderr, "wrote %s (%ux%u, %u frames, %s)\n", options.out.c_str(), result.width,
                result.height, options.frames, context.device_name().c_str());
+  return exit_status(context);
+}
 
-  if (uint32_t n = context.validation_message_count()) {
-    std::fprintf(stderr, "nimbus: the validation layer reported %u message(s)\n", n);
-    return k_exit_validation;
-  }
-  return k_exit_ok;
+int run_bake_noise(const BakeNoiseOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(options.out, ec))
+    throw InputError("output folder '" + options.out + "' does not exist");
+  Context context({.validation = options.gpu.validation, .device_name = options.gpu.device});
+  Renderer renderer(context);
+  renderer.save_noise(options.out);
+  std::fprintf(stderr, "wrote base.nvol, detail.nvol, noise2d.nvol to %s\n", options.out.c_str());
+  return exit_status(context);
 }
 
 int run_devices(const GpuOptions& options) {

@@ -14,7 +14,7 @@ constexpr VkImageUsageFlags k_storage_image = VK_IMAGE_USAGE_STORAGE_BIT;
 constexpr VkBufferUsageFlags k_storage_buffer = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
 // Rows in the order of enum Access.
-constexpr std::array<AccessInfo, 9> k_table = {{
+constexpr std::array<AccessInfo, 10> k_table = {{
     // name, stage, access, layout, reads, writes, image_ok, buffer_ok, image usage, buffer usage
     {"storage-read", k_compute, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, true,
      false, true, true, k_storage_image, k_storage_buffer},
@@ -36,6 +36,8 @@ constexpr std::array<AccessInfo, 9> k_table = {{
      VK_BUFFER_USAGE_TRANSFER_DST_BIT},
     {"host-read", VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
      VK_IMAGE_LAYOUT_UNDEFINED, true, false, false, true, 0, 0},
+    {"host-write", VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
+     VK_IMAGE_LAYOUT_UNDEFINED, false, true, false, true, 0, 0},
     // The presentation engine waits on a semaphore; the barrier only needs the layout.
     {"present", VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, true,
      false, true, false, 0, 0},
@@ -73,7 +75,7 @@ std::string stage_names(VkPipelineStageFlags2 stages) {
 }
 
 std::string access_names(VkAccessFlags2 access) {
-  static const std::array<std::pair<VkAccessFlags2, const char*>, 8> names = {{
+  static const std::array<std::pair<VkAccessFlags2, const char*>, 9> names = {{
       {VK_ACCESS_2_SHADER_STORAGE_READ_BIT, "STORAGE_READ"},
       {VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, "STORAGE_WRITE"},
       {VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, "SAMPLED_READ"},
@@ -81,6 +83,7 @@ std::string access_names(VkAccessFlags2 access) {
       {VK_ACCESS_2_TRANSFER_READ_BIT, "TRANSFER_READ"},
       {VK_ACCESS_2_TRANSFER_WRITE_BIT, "TRANSFER_WRITE"},
       {VK_ACCESS_2_HOST_READ_BIT, "HOST_READ"},
+      {VK_ACCESS_2_HOST_WRITE_BIT, "HOST_WRITE"},
       {VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, "COLOR_ATTACHMENT_WRITE"},
   }};
   return join(access, names);

@@ -18,6 +18,7 @@ enum class Access : uint8_t {
   TransferSrc,       // copy source (readback)
   TransferDst,       // copy, clear, update or fill destination
   HostRead,          // read by the CPU after the frame's fence (readback buffers)
+  HostWrite,         // written by the CPU before submission (staging buffers)
   Present,           // handed to the swapchain
 };
 

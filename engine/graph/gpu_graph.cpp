@@ -70,7 +70,9 @@ void PassContext::dispatch(const ComputePipeline& pipeline, std::initializer_lis
       case BindingType::SampledImage: {
         const Image& img = graph_.image(b.resource, b.slot, frame_);
         bool sampled = b.type == BindingType::SampledImage;
-        images[binding] = {sampled ? graph_.sampler(b.sampler) : VK_NULL_HANDLE, img.view(),
+        // Storage descriptors take one mip level; sampled ones see the whole chain.
+        VkImageView view = sampled ? img.view() : img.mip_view(b.mip >= 0 ? uint32_t(b.mip) : 0u);
+        images[binding] = {sampled ? graph_.sampler(b.sampler) : VK_NULL_HANDLE, view,
                            access_info(access).layout};
         w.descriptorType =
             sampled ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;

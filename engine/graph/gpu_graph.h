@@ -28,6 +28,7 @@ struct Bind {
   uint32_t resource;
   HistorySlot slot = HistorySlot::Current;
   SamplerKind sampler = SamplerKind::LinearClamp;
+  int mip = -1;  // storage images: bind this mip level only (-1: the whole image, level 0)
 
   static Bind storage(ImageHandle h) { return {BindingType::StorageImage, h.index}; }
   static Bind sampled(ImageHandle h, SamplerKind s = SamplerKind::LinearClamp) {
@@ -39,6 +40,10 @@ struct Bind {
   }
   static Bind history_storage(ImageHandle h) {
     return {BindingType::StorageImage, h.index, HistorySlot::Previous};
+  }
+  static Bind storage_mip(ImageHandle h, uint32_t level) {
+    return {BindingType::StorageImage, h.index, HistorySlot::Current, SamplerKind::LinearClamp,
+            static_cast<int>(level)};
   }
   static Bind storage(BufferHandle h) { return {BindingType::StorageBuffer, h.index}; }
   static Bind uniform(BufferHandle h) { return {BindingType::UniformBuffer, h.index}; }
@@ -58,6 +63,12 @@ class PassContext {
   void dispatch(const ComputePipeline& pipeline, std::initializer_list<Bind> binds,
                 const void* push, uint32_t push_bytes, uint32_t groups_x, uint32_t groups_y,
                 uint32_t groups_z = 1) const;
+  // For pipelines without push constants.
+  struct NoPush {};
+  void dispatch(const ComputePipeline& pipeline, std::initializer_list<Bind> binds, NoPush,
+                uint32_t groups_x, uint32_t groups_y, uint32_t groups_z = 1) const {
+    dispatch(pipeline, binds, nullptr, 0, groups_x, groups_y, groups_z);
+  }
   template <typename Push>
   void dispatch(const ComputePipeline& pipeline, std::initializer_list<Bind> binds,
                 const Push& push, uint32_t groups_x, uint32_t groups_y,

@@ -1,8 +1,9 @@
 #include "io/image_writer.h"
 
+#include "io/atomic_file.h"
+
 #include <ImfRgbaFile.h>
 #include <stb_image_write.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -17,25 +18,6 @@ namespace nimbus {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Writes through `write(temp_path)`, then renames into place; removes the temporary on failure.
-template <typename Writer>
-void write_atomically(const fs::path& path, Writer&& write) {
-  fs::path temp = path;
-  temp += ".tmp-" + std::to_string(::getpid());
-  try {
-    write(temp);
-    std::error_code ec;
-    fs::rename(temp, path, ec);
-    if (ec)
-      throw IoError("cannot rename " + temp.string() + " to " + path.string() + ": " +
-                    ec.message());
-  } catch (...) {
-    std::error_code ignore;
-    fs::remove(temp, ignore);
-    throw;
-  }
-}
 
 void append_u32(std::vector<uint8_t>& out, uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<uint8_t>(v >> shift));
@@ -116,15 +98,7 @@ void write_png(const fs::path& path, uint32_t width, uint32_t height,
   if (!stbi_write_png_to_func(sink, &encoded, static_cast<int>(width), static_cast<int>(height), 4,
                               rgba.data(), static_cast<int>(width * 4)))
     throw IoError("cannot encode PNG " + path.string());
-  std::vector<uint8_t> file_bytes = with_srgb_chunk(encoded);
-  write_atomically(path, [&](const fs::path& temp) {
-    std::FILE* f = std::fopen(temp.c_str(), "wb");
-    if (!f) throw IoError("cannot create " + temp.string() + ": " + std::strerror(errno));
-    size_t written = std::fwrite(file_bytes.data(), 1, file_bytes.size(), f);
-    bool ok = written == file_bytes.size() && std::fflush(f) == 0;
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok) throw IoError("cannot write " + path.string() + ": " + std::strerror(errno));
-  });
+  write_file_atomically(path, with_srgb_chunk(encoded));
 }
 
 }  // namespace nimbus

@@ -10,12 +10,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace nimbus {
+#include "io/atomic_file.h"
 
-class IoError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace nimbus {
 
 enum class ImageFileFormat { Png, Exr };
 

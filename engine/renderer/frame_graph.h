@@ -1,32 +1,32 @@
-// Assembles the passes of one frame into a render graph. The offscreen frame dump, the profiler
-// and the demo all build their frames here, so they render the same picture.
+// Assembles the passes of one frame into a render graph. The offscreen renderer, the profiler and
+// the demo all build their frames here, so they render the same picture.
 #pragma once
 
 #include <cstdint>
 
 #include "graph/render_graph.h"
 #include "io/scene.h"
+#include "passes/passes.h"
 #include "vk/compute_pipeline.h"
 
 namespace nimbus {
 
-enum class FrameOutput {
-  Hdr,  // linear RGBA16F (EXR)
-  Ldr,  // tonemapped sRGB RGBA8 (PNG, display)
+struct FrameSettings {
+  Scene scene;
+  uint32_t width = 1280;
+  uint32_t height = 720;
+  uint32_t debug_view = NIMBUS_VIEW_NONE;
 };
 
 struct FrameGraph {
   ImageHandle hdr;        // accumulated linear image (a history image)
-  ImageHandle ldr;        // tonemapped image; invalid when the output is HDR (the pass is culled)
-  BufferHandle readback;  // host-visible copy of the chosen output
+  ImageHandle ldr;        // tonemapped sRGB RGBA8
+  BufferHandle counters;  // CloudCounters of this frame
 };
 
-// Adds the frame's passes for `scene` at width x height to `graph`, ending with a copy of the
-// chosen output into an imported readback buffer named "readback".
-FrameGraph build_frame_graph(RenderGraph& graph, PipelineCache& pipelines, const Scene& scene,
-                             uint32_t width, uint32_t height, FrameOutput output);
-
-// Bytes per pixel of the readback buffer for an output kind.
-uint32_t readback_pixel_bytes(FrameOutput output);
+// Adds frame-parameter upload, sky, cloud trace, composite, accumulation and tonemapping. The
+// cloud textures must be written (or imported as sampled) before.
+FrameGraph build_frame_graph(RenderGraph& graph, PipelineCache& pipelines,
+                             const FrameSettings& settings, const CloudTextureHandles& textures);
 
 }  // namespace nimbus

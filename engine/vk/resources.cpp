@@ -1,5 +1,6 @@
 #include "vk/resources.h"
 
+#include <stdexcept>
 #include <utility>
 
 #include "vk/check.h"
@@ -40,6 +41,8 @@ Image& Image::operator=(Image&& other) noexcept {
     allocator_ = std::exchange(other.allocator_, nullptr);
     image_ = std::exchange(other.image_, VK_NULL_HANDLE);
     view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+    mip_views_ = std::move(other.mip_views_);
+    other.mip_views_.clear();
     memory_ = std::exchange(other.memory_, {});
     desc_ = other.desc_;
     usage_ = other.usage_;
@@ -51,6 +54,8 @@ Image& Image::operator=(Image&& other) noexcept {
 void Image::reset() {
   if (!context_) return;
   if (view_) vkDestroyImageView(context_->device(), view_, nullptr);
+  for (VkImageView v : mip_views_) vkDestroyImageView(context_->device(), v, nullptr);
+  mip_views_.clear();
   if (image_) vkDestroyImage(context_->device(), image_, nullptr);
   if (allocator_) allocator_->free(memory_);
   view_ = VK_NULL_HANDLE;
@@ -92,6 +97,24 @@ void Image::create_view() {
   info.subresourceRange = range();
   NIMBUS_VK(vkCreateImageView(context_->device(), &info, nullptr, &view_));
   context_->set_name(view_, VK_OBJECT_TYPE_IMAGE_VIEW, name_ + " view");
+  if (desc_.mip_levels > 1 && (usage_ & VK_IMAGE_USAGE_STORAGE_BIT)) {
+    for (uint32_t level = 0; level < desc_.mip_levels; ++level) {
+      info.subresourceRange.baseMipLevel = level;
+      info.subresourceRange.levelCount = 1;
+      VkImageView v;
+      NIMBUS_VK(vkCreateImageView(context_->device(), &info, nullptr, &v));
+      context_->set_name(v, VK_OBJECT_TYPE_IMAGE_VIEW, name_ + " mip " + std::to_string(level));
+      mip_views_.push_back(v);
+    }
+  }
+}
+
+VkImageView Image::mip_view(uint32_t level) const {
+  if (desc_.mip_levels == 1 && level == 0) return view_;
+  if (level >= mip_views_.size())
+    throw std::logic_error("image '" + name_ + "' has no storage view of mip " +
+                           std::to_string(level));
+  return mip_views_[level];
 }
 
 Buffer::Buffer(const Context& context, Allocator& allocator, VkDeviceSize size,

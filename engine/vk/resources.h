@@ -5,6 +5,7 @@
 #include <vulkan/vulkan.h>
 
 #include <string>
+#include <vector>
 
 #include "graph/resource_desc.h"
 #include "vk/allocator.h"
@@ -28,6 +29,8 @@ class Image {
 
   VkImage image() const { return image_; }
   VkImageView view() const { return view_; }
+  // A view of one mip level (storage images must be bound one level at a time).
+  VkImageView mip_view(uint32_t level) const;
   const ImageDesc& desc() const { return desc_; }
   const std::string& name() const { return name_; }
   VkImageSubresourceRange range() const;
@@ -39,6 +42,7 @@ class Image {
   Allocator* allocator_ = nullptr;
   VkImage image_ = VK_NULL_HANDLE;
   VkImageView view_ = VK_NULL_HANDLE;
+  std::vector<VkImageView> mip_views_;  // only for storage images with several levels
   Allocation memory_;
   ImageDesc desc_;
   VkImageUsageFlags usage_ = 0;

@@ -1,0 +1,79 @@
+// Offscreen rendering: owns the GPU objects that outlive one render (pipelines, the baked noise
+// volumes, the weather map) and renders N frames of a scene, reading the last one back.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderer/frame_graph.h"
+#include "shared/gpu_params.h"
+#include "vk/allocator.h"
+#include "vk/commands.h"
+#include "vk/compute_pipeline.h"
+#include "vk/resources.h"
+
+namespace nimbus {
+
+class Context;
+
+enum class FrameOutput {
+  Hdr,  // linear RGBA16F (EXR)
+  Ldr,  // tonemapped sRGB RGBA8 (PNG)
+};
+
+struct RenderRequest {
+  FrameSettings frame;
+  uint32_t frames = 1;
+  FrameOutput output = FrameOutput::Ldr;
+  bool aliasing = true;
+};
+
+struct RenderResult {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<uint16_t> hdr;      // RGBA half floats, when output == Hdr
+  std::vector<uint8_t> ldr;       // RGBA8 sRGB, when output == Ldr
+  gpu::CloudCounters counters{};  // work of the last frame's cloud pass
+  std::string plan;               // the compiled graph, as text
+};
+
+// Called after each frame with (frames done, total).
+using ProgressFn = std::function<void(uint32_t, uint32_t)>;
+
+class Renderer {
+ public:
+  explicit Renderer(const Context& context);
+  ~Renderer();
+
+  // Uses the noise volumes saved in `dir` (by save_noise) instead of baking them. Throws IoError
+  // naming the file when one is missing, truncated or of the wrong size.
+  void load_noise(const std::filesystem::path& dir);
+  // Bakes the noise volumes if needed and writes them to `dir`.
+  void save_noise(const std::filesystem::path& dir);
+
+  RenderResult render(const RenderRequest& request, const ProgressFn& progress = {});
+
+  static ImageDesc base_noise_desc();
+  static ImageDesc detail_noise_desc();
+  static ImageDesc noise_2d_desc();
+
+ private:
+  struct Noise;
+  CloudTextureHandles import_textures(RenderGraph& graph, const Scene& scene,
+                                      std::vector<std::unique_ptr<Buffer>>& staging);
+  void run(RenderGraph graph, uint32_t frames, bool aliasing, const ProgressFn& progress,
+           const std::function<void(class GpuGraph&)>& bind, std::string* plan_text);
+
+  const Context& context_;
+  Allocator allocator_;
+  Samplers samplers_;
+  PipelineCache pipelines_;
+  CommandRunner commands_;
+  std::unique_ptr<Noise> noise_;
+};
+
+}  // namespace nimbus

@@ -1,0 +1,50 @@
+#include "graph/gpu_graph.h"
+#include "passes/passes.h"
+
+namespace nimbus {
+
+namespace {
+// One copy region per mip level, packed level 0 first.
+std::vector<VkBufferImageCopy> mip_chain_regions(const ImageDesc& desc) {
+  const uint32_t texel = format_bytes(desc.format);
+  std::vector<VkBufferImageCopy> regions;
+  VkDeviceSize offset = 0;
+  for (uint32_t level = 0; level < desc.mip_levels; ++level) {
+    VkExtent3D extent{std::max(desc.width >> level, 1u), std::max(desc.height >> level, 1u),
+                      std::max(desc.depth >> level, 1u)};
+    VkBufferImageCopy r{};
+    r.bufferOffset = offset;
+    r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    r.imageExtent = extent;
+    regions.push_back(r);
+    offset += VkDeviceSize(extent.width) * extent.height * extent.depth * texel;
+  }
+  return regions;
+}
+}  // namespace
+
+void add_upload_pass(RenderGraph& graph, const std::string& name, ImageHandle image,
+                     BufferHandle staging) {
+  const ImageDesc desc = graph.resource(image.index).image;
+  graph.add_pass(name).transfer_src(staging).transfer_dst(image).run_once().execute(
+      [=](PassContext& ctx) {
+        std::vector<VkBufferImageCopy> regions = mip_chain_regions(desc);
+        vkCmdCopyBufferToImage(ctx.cmd(), ctx.buffer(staging).buffer(), ctx.image(image).image(),
+                               access_info(Access::TransferDst).layout,
+                               static_cast<uint32_t>(regions.size()), regions.data());
+      });
+}
+
+void add_download_pass(RenderGraph& graph, const std::string& name, ImageHandle image,
+                       BufferHandle buffer) {
+  const ImageDesc desc = graph.resource(image.index).image;
+  graph.mark_output(buffer, Access::HostRead);
+  graph.add_pass(name).transfer_src(image).transfer_dst(buffer).execute([=](PassContext& ctx) {
+    std::vector<VkBufferImageCopy> regions = mip_chain_regions(desc);
+    vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(image).image(),
+                           access_info(Access::TransferSrc).layout, ctx.buffer(buffer).buffer(),
+                           static_cast<uint32_t>(regions.size()), regions.data());
+  });
+}
+
+}  // namespace nimbus

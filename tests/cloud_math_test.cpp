@@ -1,0 +1,135 @@
+// The cloud model's math on the CPU: the same functions the shaders compile (cloud_math.h).
+#include <gtest/gtest.h>
+
+#include "shared/cloud_math.h"
+
+namespace nimbus::gpu {
+namespace {
+
+TEST(CloudMath, RemapMapsRangesLinearly) {
+  EXPECT_FLOAT_EQ(remap(0.5f, 0.0f, 1.0f, 10.0f, 20.0f), 15.0f);
+  EXPECT_FLOAT_EQ(remap(2.0f, 1.0f, 3.0f, 0.0f, 1.0f), 0.5f);
+  EXPECT_FLOAT_EQ(remap(0.0f, -1.0f, 1.0f, 1.0f, 0.0f), 0.5f);  // reversed target range
+  EXPECT_FLOAT_EQ(remap(4.0f, 1.0f, 3.0f, 0.0f, 1.0f), 1.5f);   // no clamping
+}
+
+// Integral of p(cos theta) over the sphere = 2 pi * integral over cos theta in [-1, 1].
+double integrate_over_sphere(float g) {
+  const int n = 200000;
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    double mu = -1.0 + (i + 0.5) * 2.0 / n;
+    sum += henyey_greenstein(static_cast<float>(mu), g) * (2.0 / n);
+  }
+  return 2.0 * k_pi * sum;
+}
+
+TEST(CloudMath, HenyeyGreensteinIntegratesToOneOverTheSphere) {
+  for (float g : {0.0f, 0.3f, 0.6f, 0.85f, -0.5f})
+    EXPECT_NEAR(integrate_over_sphere(g), 1.0, 2e-3) << g;
+  // Forward scattering peaks forward.
+  EXPECT_GT(henyey_greenstein(1.0f, 0.6f), henyey_greenstein(-1.0f, 0.6f));
+  EXPECT_NEAR(henyey_greenstein(0.3f, 0.0f), 1.0 / (4.0 * k_pi), 1e-7);
+}
+
+TEST(CloudMath, SilverLiningLobeOnlyAddsLight) {
+  for (float mu = -1.0f; mu <= 1.0f; mu += 0.1f)
+    EXPECT_GE(cloud_phase(mu, 0.6f, 0.7f, 0.1f), henyey_greenstein(mu, 0.6f));
+  EXPECT_GT(cloud_phase(0.999f, 0.2f, 1.0f, 0.05f), 10.0f * henyey_greenstein(0.999f, 0.2f));
+}
+
+TEST(CloudMath, HaltonValues) {
+  EXPECT_FLOAT_EQ(halton(1, 2), 0.5f);
+  EXPECT_FLOAT_EQ(halton(2, 2), 0.25f);
+  EXPECT_FLOAT_EQ(halton(3, 2), 0.75f);
+  EXPECT_FLOAT_EQ(halton(4, 2), 0.125f);
+  EXPECT_FLOAT_EQ(halton(1, 3), 1.0f / 3.0f);
+  EXPECT_FLOAT_EQ(halton(2, 3), 2.0f / 3.0f);
+  EXPECT_FLOAT_EQ(halton(3, 3), 1.0f / 9.0f);
+  EXPECT_FLOAT_EQ(halton(0, 2), 0.0f);
+}
+
+constexpr float kBottom = 1500.0f, kTop = 4500.0f;
+
+TEST(CloudMath, ShellFromBelowStartsAtTheBottomAndEndsAtTheTop) {
+  vec2 up = shell_interval(0.0f, 1.0f, kBottom, kTop);
+  EXPECT_NEAR(up.x, 1500.0f, 0.5f);
+  EXPECT_NEAR(up.y, 4500.0f, 0.5f);
+  // 30 degrees up: longer than the straight path, shorter than the flat-earth one.
+  vec2 slant = shell_interval(0.0f, 0.5f, kBottom, kTop);
+  EXPECT_GT(slant.x, 1500.0f * 1.9f);
+  EXPECT_LT(slant.x, 1500.0f / 0.5f + 1.0f);
+  // Looking down from the ground: no clouds.
+  vec2 down = shell_interval(10.0f, -0.2f, kBottom, kTop);
+  EXPECT_GE(down.x, down.y);
+}
+
+TEST(CloudMath, ShellFromInsideStartsAtTheCamera) {
+  vec2 up = shell_interval(3000.0f, 1.0f, kBottom, kTop);
+  EXPECT_FLOAT_EQ(up.x, 0.0f);
+  EXPECT_NEAR(up.y, 1500.0f, 0.5f);
+  vec2 down = shell_interval(3000.0f, -1.0f, kBottom, kTop);
+  EXPECT_NEAR(down.y, 1500.0f, 0.5f);  // to the bottom of the shell, not the ground
+}
+
+TEST(CloudMath, ShellFromAboveEntersThroughTheTop) {
+  vec2 down = shell_interval(6000.0f, -1.0f, kBottom, kTop);
+  EXPECT_NEAR(down.x, 1500.0f, 0.5f);
+  EXPECT_NEAR(down.y, 4500.0f, 0.5f);
+  vec2 up = shell_interval(6000.0f, 1.0f, kBottom, kTop);
+  EXPECT_GE(up.x, up.y);  // looking away from the shell
+}
+
+TEST(CloudMath, GrazingRaysCrossTheShellAtTheHorizon) {
+  // Horizontal from the ground: the ray still rises through the shell because the earth curves
+  // away; sqrt(2 R h) is the flat-earth approximation of the distance.
+  vec2 flat = shell_interval(0.0f, 0.0f, kBottom, kTop);
+  EXPECT_NEAR(flat.x, std::sqrt(2.0f * k_earth_radius_m * kBottom), 500.0f);
+  EXPECT_NEAR(flat.y, std::sqrt(2.0f * k_earth_radius_m * kTop), 500.0f);
+  // From inside, a ray just grazing the bottom sphere: it misses the bottom and leaves at the top.
+  float r = k_earth_radius_m;
+  float a = 2000.0f;
+  float grazing = -std::sqrt(1.0f - ((r + kBottom) / (r + a)) * ((r + kBottom) / (r + a))) + 1e-4f;
+  vec2 g = shell_interval(a, grazing, kBottom, kTop);
+  EXPECT_FLOAT_EQ(g.x, 0.0f);
+  EXPECT_GT(g.y, 100000.0f);
+}
+
+TEST(CloudMath, HeightGradientVanishesAtShellBottomAndTop) {
+  for (float type : {0.0f, 0.5f, 1.0f}) {
+    EXPECT_FLOAT_EQ(height_gradient(0.0f, type), 0.0f) << type;
+    EXPECT_FLOAT_EQ(height_gradient(1.0f, type), 0.0f) << type;
+  }
+  // Stratus is thin and low; cumulus reaches high.
+  EXPECT_GT(height_gradient(0.08f, 0.0f), 0.5f);
+  EXPECT_FLOAT_EQ(height_gradient(0.5f, 0.0f), 0.0f);
+  EXPECT_FLOAT_EQ(height_gradient(0.5f, 1.0f), 1.0f);
+}
+
+TEST(CloudMath, CoverageZeroMeansNoCloud) {
+  vec4 noise(0.9f, 0.8f, 0.7f, 0.6f);
+  EXPECT_EQ(base_density(noise, 0.3f, 1.0f, 0.0f), 0.0f);
+  EXPECT_GT(base_density(noise, 0.3f, 1.0f, 1.0f), 0.5f);
+  float base = base_density(noise, 0.3f, 1.0f, 0.8f);
+  EXPECT_LE(eroded_density(base, vec3(0.9f), 0.3f, 1.0f), base);  // erosion only removes
+  EXPECT_FLOAT_EQ(eroded_density(base, vec3(0.9f), 0.3f, 0.0f), base);
+}
+
+TEST(CloudMath, LightAttenuationAndPowder) {
+  EXPECT_FLOAT_EQ(light_attenuation(0.0f, 0.0f), 1.0f);
+  EXPECT_GT(light_attenuation(4.0f, 0.0f), std::exp(-4.0f));  // multiple-scattering floor
+  EXPECT_LT(light_attenuation(4.0f, 1.0f), light_attenuation(4.0f, 0.0f));
+  EXPECT_FLOAT_EQ(powder(0.0f, 1.0f), 0.0f);  // dark edges at full strength
+  EXPECT_FLOAT_EQ(powder(0.0f, 0.0f), 1.0f);
+}
+
+TEST(CloudMath, SunlightReddensAtLowSun) {
+  vec3 high = atmosphere_transmittance(1.0f);
+  vec3 low = atmosphere_transmittance(0.05f);
+  EXPECT_GT(high.b / high.r, low.b / low.r * 2.0f);
+  EXPECT_GT(high.r, low.r);
+  EXPECT_TRUE(std::isfinite(air_mass(-0.1f)));
+}
+
+}  // namespace
+}  // namespace nimbus::gpu

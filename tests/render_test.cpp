@@ -1,0 +1,287 @@
+// The cloud model on the GPU (lavapipe in CI, validation on): golden images of every shipped
+// scene, determinism, what each optimisation saves and that it keeps the picture, the baked
+// noise (tiling, files) and weather-map images.
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "gpu_test_support.h"
+#include "image_compare.h"
+#include "io/image_writer.h"
+#include "io/texture_files.h"
+#include "renderer/renderer.h"
+
+namespace nimbus {
+namespace {
+namespace fs = std::filesystem;
+using testing::compare_rgba8;
+using testing::validated_context;
+using testing::ValidationGuard;
+
+// One renderer for the whole binary: the noise is baked once.
+Renderer& renderer() {
+  static Renderer r(validated_context());
+  return r;
+}
+
+RenderResult render(const Scene& scene, uint32_t w, uint32_t h, uint32_t frames = 1) {
+  return renderer().render({.frame = {.scene = scene, .width = w, .height = h}, .frames = frames});
+}
+
+fs::path output_dir(const std::string& sub) {
+  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / sub;
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<uint8_t> read_png(const fs::path& path, int expected_w, int expected_h) {
+  int w, h, n;
+  unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
+  if (!data) return {};
+  std::vector<uint8_t> out;
+  if (w == expected_w && h == expected_h) out.assign(data, data + size_t(w) * h * 4);
+  stbi_image_free(data);
+  return out;
+}
+
+// ---- golden images ----------------------------------------------------------------------------
+
+constexpr uint32_t kGoldenW = 192, kGoldenH = 108;
+// Goldens tolerate rounding noise (a few LSB on a few pixels) and fail on a real change.
+constexpr double kMinPsnr = 40.0, kMaxChanged = 0.002;
+
+class Golden : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Golden, MatchesCommittedImage) {
+  ValidationGuard guard;
+  const std::string name = GetParam();
+  RenderResult result = render(embedded_scene(name), kGoldenW, kGoldenH);
+  fs::path golden = fs::path(NIMBUS_SOURCE_DIR) / "tests" / "golden" / (name + ".png");
+  if (std::getenv("NIMBUS_UPDATE_GOLDENS")) {
+    write_png(golden, kGoldenW, kGoldenH, result.ldr);
+    GTEST_SKIP() << "regenerated " << golden;
+  }
+  std::vector<uint8_t> expected = read_png(golden, kGoldenW, kGoldenH);
+  ASSERT_FALSE(expected.empty()) << "missing or wrong-sized golden " << golden
+                                 << " (regenerate: NIMBUS_UPDATE_GOLDENS=1 ctest -R Golden)";
+  auto diff = compare_rgba8(result.ldr, expected);
+  std::printf("%s: PSNR %.1f dB, %.3f%% of pixels changed\n", name.c_str(), diff.psnr_db,
+              100.0 * diff.changed_fraction);
+  if (diff.psnr_db < kMinPsnr || diff.changed_fraction > kMaxChanged) {
+    fs::path dir = output_dir("golden");
+    write_png(dir / (name + ".actual.png"), kGoldenW, kGoldenH, result.ldr);
+    write_png(dir / (name + ".diff.png"), kGoldenW, kGoldenH, diff.diff);
+    ADD_FAILURE() << name << " differs from its golden: PSNR " << diff.psnr_db << " dB (min "
+                  << kMinPsnr << "), " << 100.0 * diff.changed_fraction << "% changed (max "
+                  << 100.0 * kMaxChanged << "%). Actual: " << (dir / (name + ".actual.png"))
+                  << ", difference x8: " << (dir / (name + ".diff.png"));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenes, Golden, ::testing::ValuesIn(embedded_scene_names()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(Render, TwoRunsAreBitIdentical) {
+  ValidationGuard guard;
+  Scene scene = default_scene();
+  RenderResult a = render(scene, 96, 54, 2);
+  RenderResult b = render(scene, 96, 54, 2);
+  EXPECT_EQ(a.ldr, b.ldr);
+  EXPECT_EQ(a.counters.steps, b.counters.steps);
+  EXPECT_GT(a.counters.rays, 0u);
+}
+
+// ---- optimisation switches ------------------------------------------------------------------
+
+Scene all_optimisations_off(Scene s) {
+  s.optimise = {false, false, false, false, false};
+  return s;
+}
+
+struct Switch {
+  const char* name;
+  bool Scene::Optimise::*flag;
+  uint32_t gpu::CloudCounters::*cost;  // the work the switch must reduce
+};
+
+class Optimisation : public ::testing::TestWithParam<Switch> {};
+
+TEST_P(Optimisation, CostsLessAndKeepsThePicture) {
+  ValidationGuard guard;
+  const Switch sw = GetParam();
+  Scene off = all_optimisations_off(embedded_scene("bench-40"));
+  Scene on = off;
+  on.optimise.*sw.flag = true;
+  RenderResult base = render(off, 128, 72);
+  RenderResult fast = render(on, 128, 72);
+  auto diff = compare_rgba8(fast.ldr, base.ldr);
+  std::printf("%s: cost %u -> %u (%.2fx less), PSNR %.1f dB against all-off\n", sw.name,
+              base.counters.*sw.cost, fast.counters.*sw.cost,
+              double(base.counters.*sw.cost) / std::max(1u, fast.counters.*sw.cost), diff.psnr_db);
+  EXPECT_LT(fast.counters.*sw.cost, base.counters.*sw.cost * 0.9);
+  EXPECT_GE(diff.psnr_db, 30.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EachSwitch, Optimisation,
+    ::testing::Values(Switch{"early_termination", &Scene::Optimise::early_termination,
+                             &gpu::CloudCounters::steps},
+                      Switch{"adaptive_steps", &Scene::Optimise::adaptive_steps,
+                             &gpu::CloudCounters::steps},
+                      Switch{"empty_space_skipping", &Scene::Optimise::empty_space_skipping,
+                             &gpu::CloudCounters::density_samples},
+                      Switch{"cheap_sampling", &Scene::Optimise::cheap_sampling,
+                             &gpu::CloudCounters::density_samples},
+                      Switch{"cheap_lighting", &Scene::Optimise::cheap_lighting,
+                             &gpu::CloudCounters::light_samples}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Render, AllOptimisationsTogetherKeepThePicture) {
+  ValidationGuard guard;
+  Scene on = embedded_scene("bench-40");
+  RenderResult fast = render(on, 128, 72);
+  RenderResult slow = render(all_optimisations_off(on), 128, 72);
+  auto diff = compare_rgba8(fast.ldr, slow.ldr);
+  std::printf("all: PSNR %.1f dB, density samples %u -> %u, light samples %u -> %u\n", diff.psnr_db,
+              slow.counters.density_samples, fast.counters.density_samples,
+              slow.counters.light_samples, fast.counters.light_samples);
+  EXPECT_GE(diff.psnr_db, 28.0);
+}
+
+// ---- noise volumes --------------------------------------------------------------------------
+
+struct Volume {
+  ImageDesc desc;
+  std::vector<uint8_t> texels;  // level 0 first
+  int at(uint32_t x, uint32_t y, uint32_t z, int c) const {
+    return texels[((size_t(z) * desc.height + y) * desc.width + x) * 4 + c];
+  }
+};
+
+fs::path saved_noise() {
+  static fs::path dir = [] {
+    fs::path d = output_dir("noise");
+    renderer().save_noise(d);
+    return d;
+  }();
+  return dir;
+}
+
+Volume load_volume(const char* file, const ImageDesc& desc) {
+  return {desc, load_noise_file(saved_noise() / file, desc)};
+}
+
+// A tiling volume continues across its faces: the step from the last slice to the first is as
+// small as the step between neighbouring slices inside. (Untiled noise jumps there.)
+void expect_tiles(const Volume& v, int channels, const char* what) {
+  const uint32_t n = v.desc.width;
+  for (int axis = 0; axis < (v.desc.is_3d() ? 3 : 2); ++axis)
+    for (int c = 0; c < channels; ++c) {
+      double across = 0, inside = 0;
+      uint32_t count = 0;
+      for (uint32_t a = 0; a < n; a += 3)
+        for (uint32_t b = 0; b < (v.desc.is_3d() ? n : 1); b += 3) {
+          auto texel = [&](uint32_t i) {
+            if (axis == 0) return v.at(i, a, v.desc.is_3d() ? b : 0, c);
+            if (axis == 1) return v.at(a, i, v.desc.is_3d() ? b : 0, c);
+            return v.at(a, b, i, c);
+          };
+          across += std::abs(texel(n - 1) - texel(0));
+          inside += std::abs(texel(n / 2) - texel(n / 2 + 1));
+          ++count;
+        }
+      across /= count;
+      inside /= count;
+      EXPECT_GT(inside, 0.2) << what << " channel " << c << " is flat";
+      EXPECT_LT(across, inside * 1.6 + 0.5) << what << " axis " << axis << " channel " << c
+                                            << ": seam " << across << " vs interior " << inside;
+    }
+}
+
+TEST(Noise, BakedVolumesTileSeamlessly) {
+  ValidationGuard guard;
+  expect_tiles(load_volume("base.nvol", Renderer::base_noise_desc()), 4, "base");
+  expect_tiles(load_volume("detail.nvol", Renderer::detail_noise_desc()), 3, "detail");
+  expect_tiles(load_volume("noise2d.nvol", Renderer::noise_2d_desc()), 3, "noise 2d");
+}
+
+TEST(Noise, MipLevelsAreAveragesOfTheLevelBelow) {
+  Volume base = load_volume("base.nvol", Renderer::base_noise_desc());
+  const size_t level0 = size_t(128) * 128 * 128 * 4;
+  // Texel (0,0,0) of level 1 is the mean of the 2x2x2 block at the origin of level 0.
+  for (int c = 0; c < 4; ++c) {
+    int sum = 0;
+    for (int i = 0; i < 8; ++i) sum += base.at(i & 1, (i >> 1) & 1, i >> 2, c);
+    EXPECT_NEAR(base.texels[level0 + c], sum / 8.0, 1.0) << c;
+  }
+}
+
+TEST(Noise, LoadedVolumesRenderTheSameAsBakedOnes) {
+  ValidationGuard guard;
+  Scene scene = default_scene();
+  RenderResult baked = render(scene, 64, 36);
+  Renderer loaded_renderer(validated_context());
+  loaded_renderer.load_noise(saved_noise());
+  RenderResult loaded =
+      loaded_renderer.render({.frame = {.scene = scene, .width = 64, .height = 36}});
+  EXPECT_EQ(baked.ldr, loaded.ldr);
+}
+
+std::string load_error(const fs::path& path, const ImageDesc& desc) {
+  try {
+    load_noise_file(path, desc);
+  } catch (const IoError& e) {
+    return e.what();
+  }
+  return "loaded";
+}
+
+TEST(Noise, BadNoiseFilesAreClearErrors) {
+  fs::path dir = output_dir("bad-noise");
+  std::ifstream in(saved_noise() / "detail.nvol", std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(dir / "truncated.nvol", std::ios::binary).write(bytes.data(), bytes.size() - 100);
+  std::ofstream(dir / "garbage.nvol") << "not a volume";
+  EXPECT_NE(load_error(dir / "missing.nvol", Renderer::detail_noise_desc())
+                .find("cannot open noise file"),
+            std::string::npos);
+  EXPECT_NE(load_error(dir / "garbage.nvol", Renderer::detail_noise_desc())
+                .find("is not a Nimbus noise file"),
+            std::string::npos);
+  EXPECT_NE(load_error(dir / "truncated.nvol", Renderer::detail_noise_desc()).find("is truncated"),
+            std::string::npos);
+  std::string wrong = load_error(saved_noise() / "detail.nvol", Renderer::base_noise_desc());
+  EXPECT_NE(wrong.find("holds a 32x32x32 rgba8 volume with 6 mip levels; expected 128x128x128"),
+            std::string::npos)
+      << wrong;
+}
+
+// ---- weather maps from images ---------------------------------------------------------------
+
+TEST(Weather, ImageNamedBySceneDrivesCoverage) {
+  ValidationGuard guard;
+  fs::path dir = output_dir("weather");
+  std::vector<uint8_t> empty(64 * 64 * 4, 0), full(64 * 64 * 4, 255);
+  write_png(dir / "empty.png", 64, 64, empty);
+  write_png(dir / "full.png", 64, 64, full);
+  Scene scene = embedded_scene("bench-40");
+  scene.folder = dir;
+  scene.weather.image = "empty.png";
+  RenderResult clear = render(scene, 64, 36);
+  scene.weather.image = "full.png";
+  RenderResult overcast = render(scene, 64, 36);
+  EXPECT_EQ(clear.counters.density_samples, 0u);
+  EXPECT_GT(overcast.counters.density_samples, 1000u);
+  scene.weather.image = "missing.png";
+  EXPECT_THROW(render(scene, 64, 36), IoError);
+}
+
+}  // namespace
+}  // namespace nimbus
