@@ -65,12 +65,16 @@ add_library(nimbus_engine STATIC
   engine/renderer/frame_graph.cpp
   engine/renderer/frame_params.cpp
   engine/renderer/renderer.cpp
+  engine/timing/pass_timer.cpp
+  engine/timing/capture_files.cpp
   passes/noise_bake_pass.cpp
   passes/texture_transfer_pass.cpp
   passes/weather_pass.cpp
   passes/frame_params_pass.cpp
   passes/sky_pass.cpp
   passes/cloud_trace_pass.cpp
+  passes/reprojection_pass.cpp
+  passes/god_rays_pass.cpp
   passes/composite_pass.cpp
   passes/accumulate_pass.cpp
   passes/tonemap_pass.cpp
@@ -81,7 +85,8 @@ target_link_libraries(nimbus_engine PUBLIC
   Vulkan::Vulkan glm::glm OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::STB
   nimbus_shaders nimbus_scenes)
 
-add_executable(nimbus engine/app/main.cpp engine/app/render_command.cpp)
+add_executable(nimbus engine/app/main.cpp engine/app/render_command.cpp
+  engine/app/profile_command.cpp engine/app/bench_command.cpp)
 target_link_libraries(nimbus PRIVATE nimbus_engine CLI11::CLI11)
 if(NIMBUS_SANITIZE)
   target_sources(nimbus PRIVATE engine/app/sanitizer_options.cpp)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Renders docs/gallery/: every shipped scene at 1280x720 (4 accumulated frames) and a few debug
-# views of the default scene. Usage: cmake/make-gallery.sh [build-dir]   (default: build)
+# Renders docs/gallery/: every shipped scene at 1280x720 (16 frames of the temporal pipeline), a
+# few debug views of the default scene, and a 48-frame moving-camera sequence of the default
+# scene at 640x360 (an animated GIF and a strip of frames; needs ImageMagick's convert).
+# Usage: cmake/make-gallery.sh [build-dir]   (default: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 nimbus="${1:-build}/nimbus"
@@ -12,10 +14,21 @@ mkdir -p "$out"
 "$nimbus" bake-noise --out "$noise"
 for scene in scenes/*.json; do
   name=$(basename "$scene" .json)
-  "$nimbus" render --noise "$noise" --scene "$scene" --width 1280 --height 720 --frames 4 \
+  "$nimbus" render --noise "$noise" --scene "$scene" --width 1280 --height 720 --frames 16 \
     --out "$out/$name.png"
 done
 for view in weather density steps light-density; do
   "$nimbus" render --noise "$noise" --debug-view "$view" --width 640 --height 360 --frames 1 \
     --out "$out/debug-$view.png"
 done
+
+# Moving camera: the default scene panning 1 degree a frame while the wind blows.
+cat > "$noise/pan.json" <<'JSON'
+{ "camera": { "pitch_deg": 10, "yaw_deg": -20 }, "sun": { "elevation_deg": 30, "azimuth_deg": 200 },
+  "path": { "yaw_dps": 30 }, "wind": { "speed_mps": 40 } }
+JSON
+"$nimbus" render --noise "$noise" --scene "$noise/pan.json" --width 640 --height 360 --frames 48 \
+  --out "$noise/pan_%02d.png"
+convert -delay 4 -loop 0 "$noise"/pan_*.png -resize 480x270 -layers Optimize "$out/pan.gif"
+convert "$noise/pan_08.png" "$noise/pan_24.png" "$noise/pan_40.png" "$noise/pan_47.png" +append \
+  -resize 1280x "$out/pan-strip.png"

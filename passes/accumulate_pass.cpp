@@ -3,7 +3,8 @@
 
 namespace nimbus {
 
-ImageHandle add_accumulate_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle current) {
+ImageHandle add_accumulate_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle current,
+                                bool running_mean) {
   const ImageDesc desc = graph.resource(current.index).image;
   ImageHandle history = graph.create_history_image("accumulated", desc);
   const ComputePipeline& pipeline = pipelines.get(
@@ -15,8 +16,8 @@ ImageHandle add_accumulate_pass(RenderGraph& graph, PipelineCache& pipelines, Im
       .storage_read(current)
       .storage_write(history)
       .execute([=, &pipeline](PassContext& ctx) {
-        gpu::AccumulateParams p{1.0f / static_cast<float>(ctx.frame() + 1), desc.width,
-                                desc.height};
+        gpu::AccumulateParams p{running_mean ? 1.0f / static_cast<float>(ctx.frame() + 1) : 1.0f,
+                                desc.width, desc.height};
         ctx.dispatch(pipeline,
                      {Bind::history(history), Bind::storage(current), Bind::storage(history)}, p,
                      PassContext::groups(desc.width, NIMBUS_TILE),

@@ -12,16 +12,22 @@ void add_clear_counters_pass(RenderGraph& graph, BufferHandle counters) {
 CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, PipelineCache& pipelines,
                                        BufferHandle frame_params,
                                        const CloudTextureHandles& textures, BufferHandle counters,
-                                       uint32_t width, uint32_t height) {
-  const ImageDesc desc{.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT};
-  CloudTraceOutputs out{graph.create_image("clouds", desc),
-                        graph.create_image("cloud debug", desc)};
+                                       uint32_t width, uint32_t height, bool quarter_resolution) {
+  const uint32_t scale = quarter_resolution ? 2 : 1;
+  const uint32_t w = (width + scale - 1) / scale, h = (height + scale - 1) / scale;
+  const ImageDesc desc{.width = w, .height = h, .format = VK_FORMAT_R16G16B16A16_SFLOAT};
+  const std::string suffix = quarter_resolution ? " (quarter)" : "";
+  CloudTraceOutputs out{
+      graph.create_image("clouds" + suffix, desc),
+      graph.create_image("cloud depth" + suffix,
+                         {.width = w, .height = h, .format = VK_FORMAT_R32_SFLOAT}),
+      graph.create_image("cloud debug" + suffix, desc)};
   const ComputePipeline& pipeline = pipelines.get(
       "clouds", {{BindingType::UniformBuffer, BindingType::SampledImage, BindingType::SampledImage,
                   BindingType::SampledImage, BindingType::SampledImage, BindingType::StorageImage,
-                  BindingType::StorageImage, BindingType::StorageBuffer},
+                  BindingType::StorageImage, BindingType::StorageBuffer, BindingType::StorageImage},
                  0});
-  graph.add_pass("cloud trace")
+  graph.add_pass(quarter_resolution ? "cloud trace (quarter)" : "cloud trace")
       .uniform_read(frame_params)
       .sampled_read(textures.base)
       .sampled_read(textures.detail)
@@ -30,6 +36,7 @@ CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, PipelineCache& pipeli
       .storage_write(out.clouds)
       .storage_write(out.debug)
       .storage_read_write(counters)
+      .storage_write(out.depth)
       .execute([=, &pipeline](PassContext& ctx) {
         ctx.dispatch(
             pipeline,
@@ -37,9 +44,9 @@ CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, PipelineCache& pipeli
              Bind::sampled(textures.detail, SamplerKind::LinearRepeat),
              Bind::sampled(textures.noise2d, SamplerKind::LinearRepeat),
              Bind::sampled(textures.weather, SamplerKind::LinearRepeat), Bind::storage(out.clouds),
-             Bind::storage(out.debug), Bind::storage(counters)},
-            PassContext::NoPush{}, PassContext::groups(width, NIMBUS_TILE),
-            PassContext::groups(height, NIMBUS_TILE));
+             Bind::storage(out.debug), Bind::storage(counters), Bind::storage(out.depth)},
+            PassContext::NoPush{}, PassContext::groups(w, NIMBUS_TILE),
+            PassContext::groups(h, NIMBUS_TILE));
       });
   return out;
 }

@@ -4,30 +4,32 @@
 namespace nimbus {
 
 ImageHandle add_composite_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle sky,
-                               const CloudTraceOutputs& clouds, const CloudTextureHandles& textures,
-                               uint32_t debug_view) {
+                               ImageHandle clouds, ImageHandle god_rays, ImageHandle cloud_debug,
+                               const CloudTextureHandles& textures, uint32_t debug_view,
+                               glm::vec3 god_ray_color) {
   const ImageDesc desc = graph.resource(sky.index).image;
   ImageHandle hdr = graph.create_image("composite", desc);
   const ComputePipeline& pipeline = pipelines.get(
       "composite",
       {{BindingType::SampledImage, BindingType::SampledImage, BindingType::SampledImage,
         BindingType::SampledImage, BindingType::SampledImage, BindingType::SampledImage,
-        BindingType::StorageImage},
+        BindingType::SampledImage, BindingType::StorageImage},
        sizeof(gpu::CompositeParams)});
   graph.add_pass("composite")
       .sampled_read(sky)
-      .sampled_read(clouds.clouds)
-      .sampled_read(clouds.debug)
+      .sampled_read(clouds)
+      .sampled_read(god_rays)
+      .sampled_read(cloud_debug)
       .sampled_read(textures.base)
       .sampled_read(textures.detail)
       .sampled_read(textures.weather)
       .storage_write(hdr)
       .execute([=, &pipeline](PassContext& ctx) {
-        gpu::CompositeParams p{desc.width, desc.height, debug_view, 0};
+        gpu::CompositeParams p{glm::vec4(god_ray_color, 0), desc.width, desc.height, debug_view, 0};
         ctx.dispatch(
             pipeline,
-            {Bind::sampled(sky), Bind::sampled(clouds.clouds), Bind::sampled(clouds.debug),
-             Bind::sampled(textures.base, SamplerKind::LinearRepeat),
+            {Bind::sampled(sky), Bind::sampled(clouds), Bind::sampled(god_rays),
+             Bind::sampled(cloud_debug), Bind::sampled(textures.base, SamplerKind::LinearRepeat),
              Bind::sampled(textures.detail, SamplerKind::LinearRepeat),
              Bind::sampled(textures.weather, SamplerKind::LinearRepeat), Bind::storage(hdr)},
             p, PassContext::groups(desc.width, NIMBUS_TILE),

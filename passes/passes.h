@@ -36,9 +36,13 @@ void add_download_pass(RenderGraph& graph, const std::string& name, ImageHandle 
 void add_weather_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle weather,
                       const gpu::WeatherParams& params);
 
+// Computes a frame's parameters, given the previous frame's as they were uploaded (null on the
+// first frame): reprojection needs last frame's camera as it was, not as recomputed.
+using FrameParamsSource =
+    std::function<gpu::FrameParams(uint64_t frame, const gpu::FrameParams* previous)>;
+
 // Uploads this frame's FrameParams into a uniform buffer, which it returns.
-BufferHandle add_frame_params_pass(RenderGraph& graph,
-                                   std::function<gpu::FrameParams(uint64_t frame)> params);
+BufferHandle add_frame_params_pass(RenderGraph& graph, FrameParamsSource params);
 
 // Sky, sun disc, ground and cirrus into a new HDR image.
 ImageHandle add_sky_pass(RenderGraph& graph, PipelineCache& pipelines, BufferHandle frame_params,
@@ -46,24 +50,39 @@ ImageHandle add_sky_pass(RenderGraph& graph, PipelineCache& pipelines, BufferHan
 
 struct CloudTraceOutputs {
   ImageHandle clouds;  // rgb in-scattered light, a = 1 - transmittance
+  ImageHandle depth;   // transmittance-weighted cloud distance (m), 0 where clear
   ImageHandle debug;   // density, transmittance, steps, light optical depth
 };
 
-// The cloud march; adds its work to `counters` (cleared by add_clear_counters_pass).
+// The cloud march at width x height, or (quarter_resolution) one pixel of every 2x2 block into
+// half-width, half-height images; adds its work to `counters` (see add_clear_counters_pass).
 CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, PipelineCache& pipelines,
                                        BufferHandle frame_params,
                                        const CloudTextureHandles& textures, BufferHandle counters,
-                                       uint32_t width, uint32_t height);
+                                       uint32_t width, uint32_t height, bool quarter_resolution);
+
+// Full-resolution clouds from the quarter-resolution trace and last frame's result, which it
+// keeps as a history image and returns.
+ImageHandle add_reprojection_pass(RenderGraph& graph, PipelineCache& pipelines,
+                                  BufferHandle frame_params, const CloudTraceOutputs& trace,
+                                  uint32_t width, uint32_t height);
+
+// Crepuscular rays from the full-resolution clouds, at half resolution.
+ImageHandle add_god_rays_pass(RenderGraph& graph, PipelineCache& pipelines,
+                              BufferHandle frame_params, ImageHandle clouds);
 
 void add_clear_counters_pass(RenderGraph& graph, BufferHandle counters);
 
-// Clouds over sky, or a debug view, into a new HDR image.
+// Full-resolution clouds over sky plus god rays, or a debug view, into a new HDR image.
 ImageHandle add_composite_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle sky,
-                               const CloudTraceOutputs& clouds, const CloudTextureHandles& textures,
-                               uint32_t debug_view);
+                               ImageHandle clouds, ImageHandle god_rays, ImageHandle cloud_debug,
+                               const CloudTextureHandles& textures, uint32_t debug_view,
+                               glm::vec3 god_ray_color);
 
-// Running mean over frames of `current` into a history image, which it returns.
-ImageHandle add_accumulate_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle current);
+// Running mean over frames of `current` into a history image, which it returns; with
+// `running_mean` false (a moving camera) each frame replaces the last.
+ImageHandle add_accumulate_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle current,
+                                bool running_mean);
 
 // Exposure + Hable filmic + sRGB of `hdr` into a new RGBA8 image; `raw` skips the curve.
 ImageHandle add_tonemap_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle hdr,

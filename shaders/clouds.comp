@@ -1,8 +1,11 @@
 #version 460
-// Cloud trace (full resolution): march each camera ray through the cloud shell, front to back,
-// with the Nubis density and lighting model. Output: rgb = in-scattered light (premultiplied),
-// a = 1 - transmittance. Each optimisation of the thesis is a switch in f.flags; with all of
-// them off the result is the same picture, only slower.   [6.3-6.7, 7.1-7.4]
+// Cloud trace: march each camera ray through the cloud shell, front to back, with the Nubis
+// density and lighting model. Output: rgb = in-scattered light (premultiplied), a = 1 -
+// transmittance, and the transmittance-weighted distance of the cloud (for reprojection).
+// With f.trace_scale = 2 it traces one pixel of every 2x2 block into a quarter-size image, the
+// pixel given by f.trace_offset (rotating over 4 frames)   [8.2]. Each optimisation of the thesis
+// is a switch in f.flags; with all of them off the picture is the same, only slower.
+// [6.3-6.7, 7.1-7.4]
 #include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
@@ -14,6 +17,7 @@ layout(set = 0, binding = 4) uniform sampler2D weather_map;
 layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D cloud_out;
 layout(set = 0, binding = 6, rgba16f) uniform writeonly image2D debug_out;
 layout(set = 0, binding = 7) buffer Counters { CloudCounters counters; };
+layout(set = 0, binding = 8, r32f) uniform writeonly image2D depth_out;
 
 #include "shared/sky.glsl"
 
@@ -89,8 +93,11 @@ float light_density(vec3 world) {
 }
 
 void main() {
-  uvec2 pixel = gl_GlobalInvocationID.xy;
-  if (pixel.x >= f.width || pixel.y >= f.height) return;
+  uvec2 cell = gl_GlobalInvocationID.xy;
+  uvec2 trace_size = (uvec2(f.width, f.height) + f.trace_scale - 1u) / f.trace_scale;
+  if (cell.x >= trace_size.x || cell.y >= trace_size.y) return;
+  uvec2 pixel = min(cell * f.trace_scale + uvec2(f.trace_offset_x, f.trace_offset_y),
+                    uvec2(f.width, f.height) - 1u);
   vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(f.width, f.height));
   vec3 origin = f.camera_position.xyz;
   vec2 span = shell_interval(f.camera_position.w, dir.y, f.shell.x, f.shell.y);
@@ -169,13 +176,15 @@ void main() {
 
   // Aerial perspective: distant clouds fade into the sky behind them.
   float alpha = 1.0 - transmittance;
+  float distance_m = 0.0;
   if (depth_weight > 0.0) {
-    float distance_m = depth_sum / depth_weight;
+    distance_m = depth_sum / depth_weight;
     float haze = 1.0 - exp(-distance_m / f.shell.w);
     color = mix(color, sky_without_sun(dir) * alpha, haze);
   }
-  imageStore(cloud_out, ivec2(pixel), vec4(color, alpha));
-  imageStore(debug_out, ivec2(pixel),
+  imageStore(cloud_out, ivec2(cell), vec4(color, alpha));
+  imageStore(depth_out, ivec2(cell), vec4(distance_m));
+  imageStore(debug_out, ivec2(cell),
              vec4(debug_density * 1e-3, transmittance, float(n_steps), debug_light));
   atomicAdd(counters.steps, n_steps);
   atomicAdd(counters.density_samples, n_density);

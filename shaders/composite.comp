@@ -1,16 +1,18 @@
 #version 460
-// Composite: clouds (premultiplied) over the sky, in linear HDR. In a debug view, the view's
-// picture instead, in [0, 1] (the tonemap pass then only sRGB-encodes it).
+// Composite: full-resolution clouds (premultiplied) over the sky, plus god rays, in linear HDR.
+// In a debug view, the view's picture instead, in [0, 1] (the tonemap pass then only
+// sRGB-encodes it).   [3.2.2, 6.2.3]
 #include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
 layout(set = 0, binding = 0) uniform sampler2D sky;
 layout(set = 0, binding = 1) uniform sampler2D clouds;
-layout(set = 0, binding = 2) uniform sampler2D cloud_debug;
-layout(set = 0, binding = 3) uniform sampler3D base_noise;
-layout(set = 0, binding = 4) uniform sampler3D detail_noise;
-layout(set = 0, binding = 5) uniform sampler2D weather_map;
-layout(set = 0, binding = 6, rgba16f) uniform writeonly image2D hdr;
+layout(set = 0, binding = 2) uniform sampler2D god_rays;     // half resolution
+layout(set = 0, binding = 3) uniform sampler2D cloud_debug;  // trace resolution
+layout(set = 0, binding = 4) uniform sampler3D base_noise;
+layout(set = 0, binding = 5) uniform sampler3D detail_noise;
+layout(set = 0, binding = 6) uniform sampler2D weather_map;
+layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D hdr;
 layout(push_constant) uniform Push { CompositeParams p; };
 
 // Cold-to-hot colour ramp for the step-count heat map.
@@ -24,7 +26,7 @@ void main() {
   if (pixel.x >= int(p.width) || pixel.y >= int(p.height)) return;
   vec2 uv = (vec2(pixel) + 0.5) / vec2(p.width, p.height);
   vec4 cloud = texelFetch(clouds, pixel, 0);
-  vec4 debug = texelFetch(cloud_debug, pixel, 0);
+  vec4 debug = textureLod(cloud_debug, uv, 0.0);
   vec3 color;
   // Noise slices: the middle slice, one channel per quadrant (R G / B A) for the base volume.
   vec2 quadrant = floor(uv * 2.0);
@@ -46,7 +48,10 @@ void main() {
     case NIMBUS_VIEW_TRANSMITTANCE: color = vec3(debug.g); break;
     case NIMBUS_VIEW_STEPS: color = heat(debug.b / 256.0); break;
     case NIMBUS_VIEW_LIGHT_DENSITY: color = vec3(1.0 - exp(-debug.a * 0.5)); break;
-    default: color = texelFetch(sky, pixel, 0).rgb * (1.0 - cloud.a) + cloud.rgb; break;
+    default:
+      color = texelFetch(sky, pixel, 0).rgb * (1.0 - cloud.a) + cloud.rgb +
+              textureLod(god_rays, uv, 0.0).r * p.god_ray_color.rgb;
+      break;
   }
   imageStore(hdr, pixel, vec4(color, 1.0));
 }

@@ -156,6 +156,21 @@ INSTANTIATE_TEST_SUITE_P(
                  "output folder '/nonexistent-folder' does not exist"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
+TEST(Cli, PercentPatternWritesEveryFrameOfASequence) {
+  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "sequence";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  CommandResult r = nimbus("render --validation --width 32 --height 18 --frames 3 --out " +
+                           (dir / "frame_%02d.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"frame_00.png", "frame_01.png", "frame_02.png"})
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  EXPECT_FALSE(fs::exists(dir / "frame_03.png"));
+  CommandResult bad = nimbus("render --out " + (dir / "frame_%s.png").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("may hold one %d"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, HelpExitsZero) {
   CommandResult r = nimbus("render --help");
   EXPECT_EQ(r.exit_code, 0);

@@ -58,7 +58,8 @@ class Golden : public ::testing::TestWithParam<std::string> {};
 TEST_P(Golden, MatchesCommittedImage) {
   ValidationGuard guard;
   const std::string name = GetParam();
-  RenderResult result = render(embedded_scene(name), kGoldenW, kGoldenH);
+  // Four frames: with the temporal pipeline every pixel has been traced once.
+  RenderResult result = render(embedded_scene(name), kGoldenW, kGoldenH, 4);
   fs::path golden = fs::path(NIMBUS_SOURCE_DIR) / "tests" / "golden" / (name + ".png");
   if (std::getenv("NIMBUS_UPDATE_GOLDENS")) {
     write_png(golden, kGoldenW, kGoldenH, result.ldr);

@@ -8,6 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "io/scene.h"
+
+namespace nimbus {
+class Context;
+}
+
 namespace nimbus {
 
 constexpr int k_exit_ok = 0;
@@ -37,6 +43,9 @@ struct RenderOptions {
   std::string out = "nimbus.png";
   bool no_aliasing = false;
   bool print_plan = false;
+  bool no_temporal = false;
+  bool no_jitter = false;
+  bool no_god_rays = false;
 };
 
 struct BakeNoiseOptions {
@@ -44,7 +53,37 @@ struct BakeNoiseOptions {
   std::string out;
 };
 
+struct ProfileOptions {
+  GpuOptions gpu;
+  std::string scene;
+  uint32_t width = 640;
+  uint32_t height = 360;
+  uint32_t frames = 20;
+  uint32_t warmup = 4;
+  std::string csv;
+  std::string trace;
+  bool no_temporal = false;
+};
+
+struct BenchOptions {
+  GpuOptions gpu;
+  uint32_t width = 320;
+  uint32_t height = 180;
+  uint32_t frames = 5;
+  uint32_t warmup = 1;
+  uint32_t rounds = 2;
+  std::string resolutions = "320x180,640x360,1280x720";
+  std::string out_dir = "bench";
+};
+
 int run_render(const RenderOptions& options);
+int run_profile(const ProfileOptions& options);
+int run_bench(const BenchOptions& options);
+
+// A scene file, or the name of a shipped scene; empty: the default.
+Scene resolve_scene(const std::string& name);
+// 0, or 3 (with a message) when the validation layer reported anything.
+int exit_status(const Context& context);
 int run_bake_noise(const BakeNoiseOptions& options);
 
 // Debug view names accepted by --debug-view, in NIMBUS_VIEW_* order.

@@ -39,7 +39,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, 100000u))
       ->capture_default_str();
   render_cmd
-      ->add_option("--out", render.out, ".png (tonemapped 8-bit sRGB) or .exr (linear half RGBA)")
+      ->add_option("--out", render.out,
+                   ".png (tonemapped 8-bit sRGB) or .exr (linear half RGBA); a name with %d "
+                   "(printf style, e.g. frame_%04d.png) writes every frame")
       ->capture_default_str();
   render_cmd
       ->add_option("--debug-view", render.debug_view, "show an intermediate instead of the picture")
@@ -50,7 +52,59 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--no-aliasing", render.no_aliasing,
                        "give every transient image its own memory");
   render_cmd->add_flag("--print-plan", render.print_plan, "print the compiled render graph");
+  render_cmd->add_flag("--no-temporal", render.no_temporal,
+                       "trace every pixel every frame (no quarter resolution, no reprojection)");
+  render_cmd->add_flag("--no-jitter", render.no_jitter, "do not jitter the ray start per frame");
+  render_cmd->add_flag("--no-god-rays", render.no_god_rays, "no crepuscular rays");
   add_gpu_options(*render_cmd, render.gpu);
+
+  ProfileOptions profile;
+  CLI::App* profile_cmd = app.add_subcommand("profile", "time every render-graph pass");
+  profile_cmd->add_option("--scene", profile.scene, "scene JSON file or shipped scene name");
+  profile_cmd->add_option("--width", profile.width, "image width")
+      ->check(CLI::Range(1u, 16384u))
+      ->capture_default_str();
+  profile_cmd->add_option("--height", profile.height, "image height")
+      ->check(CLI::Range(1u, 16384u))
+      ->capture_default_str();
+  profile_cmd->add_option("--frames", profile.frames, "frames measured")
+      ->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  profile_cmd->add_option("--warmup", profile.warmup, "frames rendered before measuring")
+      ->check(CLI::Range(0u, 10000u))
+      ->capture_default_str();
+  profile_cmd->add_option("--csv", profile.csv, "write one row per pass per frame");
+  profile_cmd->add_option("--trace", profile.trace,
+                          "write a Chrome trace-event JSON file (Perfetto, chrome://tracing)");
+  profile_cmd->add_flag("--no-temporal", profile.no_temporal, "trace every pixel every frame");
+  add_gpu_options(*profile_cmd, profile.gpu);
+
+  BenchOptions bench;
+  CLI::App* bench_cmd =
+      app.add_subcommand("bench", "the thesis's benchmark: 3 views x optimisation configurations");
+  bench_cmd->add_option("--width", bench.width, "image width")
+      ->check(CLI::Range(1u, 16384u))
+      ->capture_default_str();
+  bench_cmd->add_option("--height", bench.height, "image height")
+      ->check(CLI::Range(1u, 16384u))
+      ->capture_default_str();
+  bench_cmd->add_option("--frames", bench.frames, "frames measured per cell (median)")
+      ->check(CLI::Range(1u, 10000u))
+      ->capture_default_str();
+  bench_cmd->add_option("--warmup", bench.warmup, "frames rendered before measuring each cell")
+      ->check(CLI::Range(0u, 1000u))
+      ->capture_default_str();
+  bench_cmd
+      ->add_option("--rounds", bench.rounds,
+                   "measure the whole matrix this many times, interleaved; each cell keeps "
+                   "its fastest median (shields the ratios from a busy machine)")
+      ->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
+  bench_cmd->add_option("--resolutions", bench.resolutions, "resolutions of the per-pass table")
+      ->capture_default_str();
+  bench_cmd->add_option("--out-dir", bench.out_dir, "folder for bench.md, bench.csv, speedups.svg")
+      ->capture_default_str();
+  add_gpu_options(*bench_cmd, bench.gpu);
 
   BakeNoiseOptions bake;
   CLI::App* bake_cmd = app.add_subcommand("bake-noise", "bake the noise volumes and save them");
@@ -72,10 +126,10 @@ int main(int argc, char** argv) {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == name;
     if (!known) {
-      std::fprintf(
-          stderr,
-          "nimbus: unknown command '%s'; commands: render, bake-noise, devices, scene-keys\n",
-          name.c_str());
+      std::fprintf(stderr,
+                   "nimbus: unknown command '%s'; commands: render, profile, bench, bake-noise, "
+                   "devices, scene-keys\n",
+                   name.c_str());
       return k_exit_bad_input;
     }
   }
@@ -91,6 +145,8 @@ int main(int argc, char** argv) {
   try {
     if (render_cmd->parsed()) return run_render(render);
     if (bake_cmd->parsed()) return run_bake_noise(bake);
+    if (profile_cmd->parsed()) return run_profile(profile);
+    if (bench_cmd->parsed()) return run_bench(bench);
     if (devices_cmd->parsed()) return run_devices(devices);
     if (keys_cmd->parsed()) {
       std::printf("%s", scene_keys_markdown().c_str());

@@ -1,11 +1,10 @@
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/progress.h"
 #include "io/image_writer.h"
 #include "io/scene.h"
 #include "renderer/renderer.h"
@@ -13,29 +12,6 @@
 
 namespace nimbus {
 
-namespace {
-
-// "frame 3/8, 1.2 s elapsed, ~2.0 s left" on one terminal line; nothing when stderr is no tty.
-class Progress {
- public:
-  explicit Progress(uint32_t total) : total_(total), tty_(::isatty(STDERR_FILENO)) {}
-  void operator()(uint32_t done, uint32_t) {
-    if (!tty_ || total_ < 2) return;
-    double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    double left = elapsed / done * (total_ - done);
-    std::fprintf(stderr, "\rframe %u/%u, %.1f s elapsed, ~%.1f s left   ", done, total_, elapsed,
-                 left);
-    if (done == total_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  uint32_t total_;
-  bool tty_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
-// A scene file, or the name of a shipped scene.
 Scene resolve_scene(const std::string& name) {
   if (name.empty()) return default_scene();
   std::error_code ec;
@@ -45,6 +21,28 @@ Scene resolve_scene(const std::string& name) {
   return embedded_scene(name);
 }
 
+namespace {
+
+// "frame_%04d.png": one file per frame. Only a single %d (with optional zero padding and
+// width) is allowed, so the name cannot read arbitrary printf arguments.
+bool is_sequence_pattern(const std::string& out) {
+  auto pos = out.find('%');
+  if (pos == std::string::npos) return false;
+  size_t i = pos + 1;
+  while (i < out.size() && std::isdigit(static_cast<unsigned char>(out[i]))) ++i;
+  if (i >= out.size() || out[i] != 'd' || out.find('%', i) != std::string::npos)
+    throw InputError("output '" + out + "' may hold one %d (e.g. frame_%04d.png), nothing else");
+  return true;
+}
+
+std::string frame_path(const std::string& pattern, uint32_t frame) {
+  char buf[4096];
+  std::snprintf(buf, sizeof buf, pattern.c_str(), frame);
+  return buf;
+}
+
+}  // namespace
+
 int exit_status(const Context& context) {
   if (uint32_t n = context.validation_message_count()) {
     std::fprintf(stderr, "nimbus: the validation layer reported %u message(s)\n", n);
@@ -52,8 +50,6 @@ int exit_status(const Context& context) {
   }
   return k_exit_ok;
 }
-
-}  // namespace
 
 const std::vector<std::string>& debug_view_names() {
   static const std::vector<std::string> names = {"none",    "base-noise",   "detail-noise",
@@ -67,9 +63,14 @@ int run_render(const RenderOptions& options) {
   ImageFileFormat format;
   Scene scene;
   uint32_t view = 0;
+  bool sequence = false;
   try {
-    format = check_output_path(options.out);
+    sequence = is_sequence_pattern(options.out);
+    format = check_output_path(sequence ? frame_path(options.out, 0) : options.out);
     scene = resolve_scene(options.scene);
+    if (options.no_temporal) scene.temporal.enabled = false;
+    if (options.no_jitter) scene.march.jitter = false;
+    if (options.no_god_rays) scene.god_rays.enabled = false;
     const auto& views = debug_view_names();
     view = static_cast<uint32_t>(std::find(views.begin(), views.end(), options.debug_view) -
                                  views.begin());
@@ -92,7 +93,17 @@ int run_render(const RenderOptions& options) {
       .frames = options.frames,
       .output = format == ImageFileFormat::Exr ? FrameOutput::Hdr : FrameOutput::Ldr,
       .aliasing = !options.no_aliasing};
-  Progress progress(options.frames);
+  auto write = [&](const std::string& path, const RenderResult& r) {
+    if (format == ImageFileFormat::Exr)
+      write_exr(path, r.width, r.height, r.hdr);
+    else
+      write_png(path, r.width, r.height, r.ldr);
+  };
+  if (sequence)
+    request.on_frame = [&](uint32_t f, const RenderResult& r) {
+      write(frame_path(options.out, f), r);
+    };
+  Progress progress;
   RenderResult result;
   try {
     result = renderer.render(request, std::ref(progress));
@@ -101,10 +112,7 @@ int run_render(const RenderOptions& options) {
   }
   if (options.print_plan) std::printf("%s", result.plan.c_str());
 
-  if (format == ImageFileFormat::Exr)
-    write_exr(options.out, result.width, result.height, result.hdr);
-  else
-    write_png(options.out, result.width, result.height, result.ldr);
+  if (!sequence) write(options.out, result);
   std::fprintf(stderr, "wrote %s (%ux%u, %u frames, %s)\n", options.out.c_str(), result.width,
                result.height, options.frames, context.device_name().c_str());
   return exit_status(context);

@@ -2,6 +2,7 @@
 
 #include <nimbus_scenes.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -49,6 +50,10 @@ KeyBinding text(std::string key, std::string description, TextField field) {
 // give a fair-weather cumulus afternoon.
 const std::vector<KeyBinding>& bindings() {
   static const std::vector<KeyBinding> table = {
+      number("camera.east_km", "km", -1000, 1000, 0, "camera position east of the origin",
+             FIELD(camera.east_km)),
+      number("camera.north_km", "km", -1000, 1000, 0, "camera position north of the origin",
+             FIELD(camera.north_km)),
       number("camera.altitude_m", "m", 0, 12000, 50, "camera height above the ground",
              FIELD(camera.altitude_m)),
       number("camera.fov_deg", "degrees", 10, 120, 60, "vertical field of view",
@@ -57,6 +62,13 @@ const std::vector<KeyBinding>& bindings() {
              "view direction: 0 north (-z), 90 east (+x)", FIELD(camera.yaw_deg)),
       number("camera.pitch_deg", "degrees", -89, 89, 8, "view elevation above the horizon",
              FIELD(camera.pitch_deg)),
+      number("path.yaw_dps", "degrees/s", -360, 360, 0, "camera path: turn rate (positive: to the east)",
+             FIELD(path.yaw_dps)),
+      number("path.pitch_dps", "degrees/s", -90, 90, 0, "camera path: pitch rate", FIELD(path.pitch_dps)),
+      number("path.forward_mps", "m/s", -5000, 5000, 0,
+             "camera path: horizontal speed along the initial heading", FIELD(path.forward_mps)),
+      number("path.frame_s", "s", 0.001, 60, 0.0333333,
+             "time between frames (advances the path and the wind)", FIELD(path.frame_s)),
       number("sun.elevation_deg", "degrees", -10, 90, 25, "sun height above the horizon",
              FIELD(sun.elevation_deg)),
       number("sun.azimuth_deg", "degrees", -360, 360, 30, "sun direction, same convention as yaw",
@@ -154,6 +166,19 @@ const std::vector<KeyBinding>& bindings() {
              FIELD(optimise.cheap_sampling)),
       toggle("optimise.cheap_lighting", true, "march toward the sun only inside cloud",
              FIELD(optimise.cheap_lighting)),
+      toggle("temporal.enabled", true,
+             "trace a quarter of the pixels per frame and reproject the rest", FIELD(temporal.enabled)),
+      number("temporal.blend", "", 0.02, 1, 0.1,
+             "smallest weight of a new sample in a pixel's running mean", FIELD(temporal.blend)),
+      number("temporal.clip_sigma", "sigmas", 0.5, 8, 2.5,
+             "history is clipped to the mean +- this many deviations of the new samples nearby",
+             FIELD(temporal.clip_sigma)),
+      toggle("god_rays.enabled", true, "crepuscular rays from the sun through cloud gaps",
+             FIELD(god_rays.enabled)),
+      number("god_rays.strength", "x", 0, 4, 0.5, "brightness of the rays", FIELD(god_rays.strength)),
+      number("god_rays.decay", "", 0.8, 1, 0.97, "fall-off per sample along a ray", FIELD(god_rays.decay)),
+      number("god_rays.samples", "", 4, 128, 48, "samples per pixel toward the sun",
+             FIELD(god_rays.samples), true),
       number("tonemap.exposure", "x", 0.01, 100, 1, "linear exposure before the filmic curve",
              FIELD(tonemap.exposure)),
   };
@@ -303,6 +328,20 @@ Scene embedded_scene(const std::string& name) {
 
 Scene default_scene() {
   return embedded_scene("cumulus");
+}
+
+Scene scene_at_frame(const Scene& scene, uint64_t frame) {
+  Scene s = scene;
+  const double t = double(frame) * scene.path.frame_s;
+  s.time_s = static_cast<float>(scene.time_s + t);
+  s.camera.yaw_deg = static_cast<float>(scene.camera.yaw_deg + scene.path.yaw_dps * t);
+  s.camera.pitch_deg =
+      static_cast<float>(std::clamp(scene.camera.pitch_deg + scene.path.pitch_dps * t, -89.0, 89.0));
+  const double heading = scene.camera.yaw_deg * 3.14159265358979 / 180.0;
+  const double distance_km = scene.path.forward_mps * t / 1000.0;
+  s.camera.east_km = static_cast<float>(scene.camera.east_km + std::sin(heading) * distance_km);
+  s.camera.north_km = static_cast<float>(scene.camera.north_km + std::cos(heading) * distance_km);
+  return s;
 }
 
 std::string scene_to_json(const Scene& scene) {

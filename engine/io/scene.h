@@ -21,8 +21,13 @@ struct Scene {
   std::string description;
   std::filesystem::path folder;  // where the scene file is: relative paths resolve from here
   struct Camera {
-    float altitude_m, fov_deg, yaw_deg, pitch_deg;
+    float east_km, north_km, altitude_m, fov_deg, yaw_deg, pitch_deg;
   } camera{};
+  // A camera path: constant rates from the camera above, one frame every frame_s seconds (which
+  // also advances the scene time, so the wind moves the clouds).
+  struct Path {
+    float yaw_dps, pitch_dps, forward_mps, frame_s;
+  } path{};
   struct Sun {
     float elevation_deg, azimuth_deg, intensity;
   } sun{};
@@ -57,6 +62,14 @@ struct Scene {
   struct Optimise {
     bool early_termination, adaptive_steps, empty_space_skipping, cheap_sampling, cheap_lighting;
   } optimise{};
+  struct Temporal {
+    bool enabled;
+    float blend, clip_sigma;
+  } temporal{};
+  struct GodRays {
+    bool enabled;
+    float strength, decay, samples;
+  } god_rays{};
   struct Tonemap {
     float exposure;
   } tonemap{};
@@ -89,6 +102,9 @@ Scene default_scene();
 // An embedded shipped scene by name ("rain"); throws SceneError listing the names if unknown.
 Scene embedded_scene(const std::string& name);
 std::vector<std::string> embedded_scene_names();
+
+// The scene as it stands at `frame` of its camera path (camera moved, time advanced).
+Scene scene_at_frame(const Scene& scene, uint64_t frame);
 
 // The scene as JSON with every key (for saving from the demo, and round-trip tests).
 std::string scene_to_json(const Scene& scene);

@@ -7,20 +7,37 @@ namespace nimbus {
 FrameGraph build_frame_graph(RenderGraph& graph, PipelineCache& pipelines,
                              const FrameSettings& settings, const CloudTextureHandles& textures) {
   const uint32_t w = settings.width, h = settings.height;
+  const Scene& scene = settings.scene;
+  const bool temporal = scene.temporal.enabled;
   FrameGraph frame;
-  BufferHandle params = add_frame_params_pass(graph, [settings](uint64_t f) {
-    return make_frame_params(settings.scene, settings.width, settings.height, f,
-                             settings.debug_view);
-  });
+  BufferHandle params =
+      add_frame_params_pass(graph, [settings](uint64_t f, const gpu::FrameParams* previous) {
+        gpu::FrameParams p = make_frame_params(scene_at_frame(settings.scene, f), settings.width,
+                                               settings.height, f, settings.debug_view);
+        link_previous(p, previous);
+        return p;
+      });
   frame.counters = graph.create_buffer("cloud counters", {sizeof(gpu::CloudCounters)});
   add_clear_counters_pass(graph, frame.counters);
   ImageHandle sky = add_sky_pass(graph, pipelines, params, textures, w, h);
-  CloudTraceOutputs clouds =
-      add_cloud_trace_pass(graph, pipelines, params, textures, frame.counters, w, h);
-  ImageHandle composite =
-      add_composite_pass(graph, pipelines, sky, clouds, textures, settings.debug_view);
-  frame.hdr = add_accumulate_pass(graph, pipelines, composite);
-  frame.ldr = add_tonemap_pass(graph, pipelines, frame.hdr, settings.scene.tonemap.exposure,
+  CloudTraceOutputs trace =
+      add_cloud_trace_pass(graph, pipelines, params, textures, frame.counters, w, h, temporal);
+  ImageHandle clouds =
+      temporal ? add_reprojection_pass(graph, pipelines, params, trace, w, h) : trace.clouds;
+  ImageHandle rays = add_god_rays_pass(graph, pipelines, params, clouds);
+  // The god rays carry the sun's light; with the sun behind the camera the pass writes zeros.
+  glm::vec3 ray_color = glm::vec3(make_frame_params(scene, w, h, 0, 0).sun_radiance);
+  ImageHandle composite = add_composite_pass(graph, pipelines, sky, clouds, rays, trace.debug,
+                                             textures, settings.debug_view, ray_color);
+  if (temporal) {
+    frame.hdr = composite;
+  } else {
+    // Without reprojection, a static camera's frames accumulate into their mean.
+    bool moving =
+        scene.path.yaw_dps != 0 || scene.path.pitch_dps != 0 || scene.path.forward_mps != 0;
+    frame.hdr = add_accumulate_pass(graph, pipelines, composite, !moving);
+  }
+  frame.ldr = add_tonemap_pass(graph, pipelines, frame.hdr, scene.tonemap.exposure,
                                settings.debug_view != NIMBUS_VIEW_NONE);
   return frame;
 }

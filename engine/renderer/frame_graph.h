@@ -19,13 +19,14 @@ struct FrameSettings {
 };
 
 struct FrameGraph {
-  ImageHandle hdr;        // accumulated linear image (a history image)
+  ImageHandle hdr;        // the frame in linear HDR
   ImageHandle ldr;        // tonemapped sRGB RGBA8
   BufferHandle counters;  // CloudCounters of this frame
 };
 
-// Adds frame-parameter upload, sky, cloud trace, composite, accumulation and tonemapping. The
-// cloud textures must be written (or imported as sampled) before.
+// Adds frame-parameter upload, sky, cloud trace, reprojection (temporal) or accumulation (not),
+// god rays, composite and tonemapping. The cloud textures must be written (or imported as
+// sampled) before.
 FrameGraph build_frame_graph(RenderGraph& graph, PipelineCache& pipelines,
                              const FrameSettings& settings, const CloudTextureHandles& textures);
 

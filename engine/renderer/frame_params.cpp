@@ -26,7 +26,8 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
   glm::vec3 up = glm::cross(right, forward);
   float tan_half = std::tan(glm::radians(scene.camera.fov_deg) * 0.5f);
-  p.camera_position = glm::vec4(0, scene.camera.altitude_m, 0, scene.camera.altitude_m);
+  p.camera_position = glm::vec4(scene.camera.east_km * km, scene.camera.altitude_m,
+                                -scene.camera.north_km * km, scene.camera.altitude_m);
   p.camera_right = glm::vec4(right, tan_half * float(width) / float(height));
   p.camera_up = glm::vec4(up, tan_half);
   p.camera_forward = glm::vec4(forward, 0);
@@ -75,20 +76,56 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   // Ground/ocean: a bluish grey, scaled by the albedo.
   p.ground = glm::vec4(glm::vec3(scene.sky.ground_albedo) * glm::vec3(0.55f, 0.7f, 0.85f), 0);
 
-  // Ray-start offset within a step: the Halton (base 2) sequence, 0.5, 0.25, 0.75, ...
-  p.jitter = glm::vec2(halton(static_cast<uint32_t>(frame % 1024) + 1, 2), 0);
+  // Temporal: one pixel of each 2x2 block per frame, in an order that spreads them; every pixel
+  // is traced once in 4 frames, so its own sample count is frame / 4.   [8.2]
+  const bool temporal = scene.temporal.enabled;
+  static const uint32_t k_order[4][2] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+  p.trace_scale = temporal ? 2 : 1;
+  p.trace_offset_x = temporal ? k_order[frame % 4][0] : 0;
+  p.trace_offset_y = temporal ? k_order[frame % 4][1] : 0;
+  const uint64_t samples_before = temporal ? frame / 4 : frame;
+  // A pixel's new sample joins its running mean with weight 1 / (n + 1), never below the blend.
+  p.temporal = glm::vec4(std::max(1.0f / float(samples_before + 1), scene.temporal.blend),
+                         scene.temporal.clip_sigma, 0, 0);
+  // Ray-start offset within a step, per pixel sample: Halton (base 2) 0.5, 0.25, 0.75, ...
+  p.jitter = glm::vec2(halton(static_cast<uint32_t>(samples_before % 1024) + 1, 2), 0);
+
+  // God rays need the sun in front of the camera; its screen position in uv.
+  float sun_depth = glm::dot(sun_dir, forward);
+  bool sun_in_front = sun_depth > 0.05f;
+  glm::vec2 sun_uv(0.5f);
+  if (sun_in_front)
+    sun_uv = glm::vec2(glm::dot(sun_dir, right) / (sun_depth * p.camera_right.w),
+                       -glm::dot(sun_dir, up) / (sun_depth * p.camera_up.w)) *
+                 0.5f +
+             0.5f;
+  p.sun_screen = glm::vec4(sun_uv, 0, 0);
+  p.god_rays = glm::vec4(scene.god_rays.strength, scene.god_rays.decay, scene.god_rays.samples,
+                         scene.god_rays.enabled && sun_in_front ? 1.0f : 0.0f);
+  link_previous(p, nullptr);
   const auto& o = scene.optimise;
   p.flags = (o.early_termination ? NIMBUS_OPT_EARLY_TERMINATION : 0u) |
             (o.adaptive_steps ? NIMBUS_OPT_ADAPTIVE_STEPS : 0u) |
             (o.empty_space_skipping ? NIMBUS_OPT_EMPTY_SPACE_SKIPPING : 0u) |
             (o.cheap_sampling ? NIMBUS_OPT_CHEAP_SAMPLING : 0u) |
             (o.cheap_lighting ? NIMBUS_OPT_CHEAP_LIGHTING : 0u) |
-            (scene.march.jitter ? NIMBUS_OPT_JITTER : 0u);
+            (scene.march.jitter ? NIMBUS_OPT_JITTER : 0u) | (temporal ? NIMBUS_OPT_TEMPORAL : 0u) |
+            (scene.god_rays.enabled ? NIMBUS_OPT_GOD_RAYS : 0u);
   p.debug_view = debug_view;
   p.width = width;
   p.height = height;
   p.frame = static_cast<uint32_t>(frame);
   return p;
+}
+
+void link_previous(gpu::FrameParams& p, const gpu::FrameParams* previous) {
+  const gpu::FrameParams& from = previous ? *previous : p;
+  p.prev_camera_position = from.camera_position;
+  p.prev_camera_right = from.camera_right;
+  p.prev_camera_up = from.camera_up;
+  p.prev_camera_forward = from.camera_forward;
+  p.prev_wind = glm::vec4(from.wind.x, from.wind.y, 0, 0);
+  p.temporal.z = previous ? 1.0f : 0.0f;
 }
 
 }  // namespace nimbus

@@ -128,8 +128,10 @@ CloudTextureHandles Renderer::import_textures(RenderGraph& graph, const Scene& s
   return t;
 }
 
-void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing, const ProgressFn& progress,
-                   const std::function<void(GpuGraph&)>& bind, std::string* plan_text) {
+void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing,
+                   const std::function<void(uint32_t)>& after_frame,
+                   const std::function<void(GpuGraph&)>& bind, std::string* plan_text,
+                   ProfileResult* profile, uint32_t warmup) {
   GpuGraph gpu(context_, allocator_, samplers_, std::move(graph));
   for (int i = 0; i < 3; ++i)
     gpu.bind_import(
@@ -139,10 +141,31 @@ void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing, const Prog
                   noise_->weather);
   bind(gpu);
   gpu.build({.aliasing = aliasing});
+  std::unique_ptr<PassTimer> timer;
+  if (profile) {
+    timer =
+        std::make_unique<PassTimer>(context_, static_cast<uint32_t>(gpu.graph().passes().size()));
+    gpu.set_pass_hook(timer->hook(gpu));
+    profile->transient_bytes = gpu.plan().transient_bytes;
+    profile->transient_bytes_unaliased = gpu.plan().transient_bytes_unaliased;
+    profile->device = context_.device_name();
+    profile->driver = context_.driver_info();
+  }
   for (uint32_t f = 0; f < frames; ++f) {
-    gpu.record(commands_.begin(), f);
+    VkCommandBuffer cmd = commands_.begin();
+    if (timer) timer->begin_frame(cmd, f);
+    gpu.record(cmd, f);
+    if (timer) timer->end_frame(cmd);
+    double submit_ms = timer ? timer->host_ms() : 0;
+    if (timer) timer->submitted();
     commands_.submit_and_wait();
-    if (progress) progress(f + 1, frames);
+    if (timer) {
+      double wall = timer->host_ms() - submit_ms;
+      for (FrameTiming& t : timer->collect())
+        if (t.frame >= warmup) profile->frames.push_back(std::move(t));
+      if (f >= warmup) profile->wall_ms.push_back(wall);
+    }
+    if (after_frame) after_frame(f);
   }
   noise_->ready = true;
   noise_->pending.clear();
@@ -150,6 +173,21 @@ void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing, const Prog
 }
 
 RenderResult Renderer::render(const RenderRequest& request, const ProgressFn& progress) {
+  return execute(request, progress, nullptr, 0);
+}
+
+ProfileResult Renderer::profile(const RenderRequest& request, uint32_t warmup,
+                                const ProgressFn& progress) {
+  RenderRequest all = request;
+  all.frames = warmup + request.frames;
+  ProfileResult result;
+  RenderResult last = execute(all, progress, &result, warmup);
+  result.counters = last.counters;
+  return result;
+}
+
+RenderResult Renderer::execute(const RenderRequest& request, const ProgressFn& progress,
+                               ProfileResult* profile, uint32_t warmup) {
   const uint32_t w = request.frame.width, h = request.frame.height;
   RenderGraph graph;
   std::vector<std::unique_ptr<Buffer>> staging;
@@ -167,8 +205,27 @@ RenderResult Renderer::render(const RenderRequest& request, const ProgressFn& pr
   add_buffer_readback_pass(graph, frame.counters, counters_h);
 
   RenderResult result;
+  result.width = w;
+  result.height = h;
+  auto read_back = [&] {
+    if (request.output == FrameOutput::Hdr) {
+      result.hdr.resize(bytes / 2);
+      std::memcpy(result.hdr.data(), readback.mapped(), bytes);
+    } else {
+      result.ldr.resize(bytes);
+      std::memcpy(result.ldr.data(), readback.mapped(), bytes);
+    }
+    std::memcpy(&result.counters, counters.mapped(), sizeof result.counters);
+  };
+  auto after_frame = [&](uint32_t f) {
+    if (request.on_frame) {
+      read_back();
+      request.on_frame(f, result);
+    }
+    if (progress) progress(f + 1, request.frames);
+  };
   run(
-      std::move(graph), request.frames, request.aliasing, progress,
+      std::move(graph), request.frames, request.aliasing, after_frame,
       [&](GpuGraph& gpu) {
         for (const auto& b : staging)
           gpu.bind_import(BufferHandle{static_cast<uint32_t>(gpu.graph().find_resource(b->name()))},
@@ -176,17 +233,8 @@ RenderResult Renderer::render(const RenderRequest& request, const ProgressFn& pr
         gpu.bind_import(readback_h, readback);
         gpu.bind_import(counters_h, counters);
       },
-      &result.plan);
-  result.width = w;
-  result.height = h;
-  if (request.output == FrameOutput::Hdr) {
-    result.hdr.resize(bytes / 2);
-    std::memcpy(result.hdr.data(), readback.mapped(), bytes);
-  } else {
-    result.ldr.resize(bytes);
-    std::memcpy(result.ldr.data(), readback.mapped(), bytes);
-  }
-  std::memcpy(&result.counters, counters.mapped(), sizeof result.counters);
+      &result.plan, profile, warmup);
+  read_back();
   return result;
 }
 

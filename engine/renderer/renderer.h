@@ -11,6 +11,7 @@
 
 #include "renderer/frame_graph.h"
 #include "shared/gpu_params.h"
+#include "timing/pass_timer.h"
 #include "vk/allocator.h"
 #include "vk/commands.h"
 #include "vk/compute_pipeline.h"
@@ -25,11 +26,15 @@ enum class FrameOutput {
   Ldr,  // tonemapped sRGB RGBA8 (PNG)
 };
 
+struct RenderResult;
+
 struct RenderRequest {
   FrameSettings frame;
   uint32_t frames = 1;
   FrameOutput output = FrameOutput::Ldr;
   bool aliasing = true;
+  // Called after every frame with that frame's image (dumping sequences, per-frame tests).
+  std::function<void(uint32_t frame, const RenderResult&)> on_frame;
 };
 
 struct RenderResult {
@@ -44,6 +49,16 @@ struct RenderResult {
 // Called after each frame with (frames done, total).
 using ProgressFn = std::function<void(uint32_t, uint32_t)>;
 
+// What `Renderer::profile` measured.
+struct ProfileResult {
+  std::vector<FrameTiming> frames;   // the measured frames (after warm-up), GPU and CPU per pass
+  std::vector<double> wall_ms;       // per measured frame: submission to fence, on the host
+  gpu::CloudCounters counters{};     // work of the last frame's cloud pass
+  VkDeviceSize transient_bytes = 0;  // transient image memory with aliasing
+  VkDeviceSize transient_bytes_unaliased = 0;  // ... and without
+  std::string device, driver;
+};
+
 class Renderer {
  public:
   explicit Renderer(const Context& context);
@@ -57,6 +72,10 @@ class Renderer {
 
   RenderResult render(const RenderRequest& request, const ProgressFn& progress = {});
 
+  // Renders `warmup` frames, then request.frames measured ones, timing every pass.
+  ProfileResult profile(const RenderRequest& request, uint32_t warmup,
+                        const ProgressFn& progress = {});
+
   static ImageDesc base_noise_desc();
   static ImageDesc detail_noise_desc();
   static ImageDesc noise_2d_desc();
@@ -65,8 +84,12 @@ class Renderer {
   struct Noise;
   CloudTextureHandles import_textures(RenderGraph& graph, const Scene& scene,
                                       std::vector<std::unique_ptr<Buffer>>& staging);
-  void run(RenderGraph graph, uint32_t frames, bool aliasing, const ProgressFn& progress,
-           const std::function<void(class GpuGraph&)>& bind, std::string* plan_text);
+  RenderResult execute(const RenderRequest& request, const ProgressFn& progress,
+                       ProfileResult* profile, uint32_t warmup);
+  void run(RenderGraph graph, uint32_t frames, bool aliasing,
+           const std::function<void(uint32_t)>& after_frame,
+           const std::function<void(class GpuGraph&)>& bind, std::string* plan_text,
+           ProfileResult* profile = nullptr, uint32_t warmup = 0);
 
   const Context& context_;
   Allocator allocator_;

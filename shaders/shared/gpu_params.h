@@ -64,6 +64,8 @@ NIMBUS_SIZE(WeatherParams, 32)
 #define NIMBUS_OPT_CHEAP_SAMPLING 8u
 #define NIMBUS_OPT_CHEAP_LIGHTING 16u
 #define NIMBUS_OPT_JITTER 32u
+#define NIMBUS_OPT_TEMPORAL 64u  // quarter-resolution trace + reprojection   [8.2]
+#define NIMBUS_OPT_GOD_RAYS 128u
 
 // Debug views (FrameParams.debug_view / CompositeParams.debug_view).
 #define NIMBUS_VIEW_NONE 0u
@@ -97,19 +99,37 @@ struct FrameParams {
   vec4 noise2;           // x curl strength (m), y cirrus altitude, z cirrus coverage, w 1 / cirrus period
   vec4 march;            // x min steps, y max steps, z horizon ray length (m), w: unused
   vec4 ground;           // rgb: ground / ocean albedo; w: unused
+  // The previous frame's camera and wind, kept from when that frame was rendered (not
+  // recomputed), for reprojection.
+  vec4 prev_camera_position;
+  vec4 prev_camera_right;
+  vec4 prev_camera_up;
+  vec4 prev_camera_forward;
+  vec4 prev_wind;        // xy: the previous frame's cloud offset
+  vec4 temporal;         // x: history blend of a traced pixel, y: clip box size (sigmas),
+                         // z: 1 when history exists, w: unused
+  vec4 god_rays;         // x strength, y decay per sample, z samples, w: sun on screen (0/1)
+  vec4 sun_screen;       // xy: the sun's position in uv; zw: unused
   vec2 jitter;           // x: ray-start offset in steps, [0, 1); y: unused
   uint flags;            // NIMBUS_OPT_* bits
   uint debug_view;       // NIMBUS_VIEW_*
-  uint width;
+  uint width;            // full-resolution output
   uint height;
   uint frame;
-  uint pad;
+  uint trace_scale;      // 1: every pixel traced; 2: one pixel of each 2x2 block
+  uint trace_offset_x;   // the block's pixel traced this frame, rotating over 4 frames
+  uint trace_offset_y;
+  uint pad0;
+  uint pad1;
 };
-NIMBUS_SIZE(FrameParams, 320)
+NIMBUS_SIZE(FrameParams, 464)
 NIMBUS_OFFSET(FrameParams, ground, 272)
-NIMBUS_OFFSET(FrameParams, jitter, 288)
-NIMBUS_OFFSET(FrameParams, flags, 296)
-NIMBUS_OFFSET(FrameParams, frame, 312)
+NIMBUS_OFFSET(FrameParams, prev_camera_position, 288)
+NIMBUS_OFFSET(FrameParams, sun_screen, 400)
+NIMBUS_OFFSET(FrameParams, jitter, 416)
+NIMBUS_OFFSET(FrameParams, flags, 424)
+NIMBUS_OFFSET(FrameParams, frame, 440)
+NIMBUS_OFFSET(FrameParams, trace_offset_y, 452)
 
 // Work counted by the cloud pass (storage buffer), to check what each optimisation saves.
 struct CloudCounters {
@@ -126,12 +146,13 @@ NIMBUS_SIZE(CloudCounters, 32)
 
 // composite.comp
 struct CompositeParams {
+  vec4 god_ray_color;  // rgb: sunlight the rays carry; w: unused
   uint width;
   uint height;
   uint debug_view;
   uint pad;
 };
-NIMBUS_SIZE(CompositeParams, 16)
+NIMBUS_SIZE(CompositeParams, 32)
 
 // accumulate.comp: running mean over frames, history = mix(history, current, weight).
 struct AccumulateParams {

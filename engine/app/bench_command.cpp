@@ -1,0 +1,253 @@
+// nimbus bench: the thesis's experiment (8.4). Three views x the optimisation configurations,
+// each the median GPU frame time of N frames after warm-up, with speed-ups against "no
+// optimisation" measured in the same run; the work counted per frame; the cost of each pass at
+// several resolutions and the transient memory with and without aliasing. Writes bench.md,
+// bench.csv and speedups.svg.
+#include <cstdio>
+#include <ctime>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/progress.h"
+#include "io/atomic_file.h"
+#include "renderer/renderer.h"
+#include "timing/capture_files.h"
+#include "vk/context.h"
+
+namespace nimbus {
+namespace {
+
+struct Config {
+  const char* name;
+  std::function<void(Scene&)> apply;  // on a scene with every optimisation off
+};
+
+// The thesis's eight rows, plus empty-space skipping (which the thesis uses inside "all").
+const std::vector<Config>& configs() {
+  static const std::vector<Config> list = {
+      {"no optimisation", [](Scene&) {}},
+      {"cheap sampling", [](Scene& s) { s.optimise.cheap_sampling = true; }},
+      {"cheap lighting", [](Scene& s) { s.optimise.cheap_lighting = true; }},
+      {"temporal reprojection", [](Scene& s) { s.temporal.enabled = true; }},
+      {"adaptive steps", [](Scene& s) { s.optimise.adaptive_steps = true; }},
+      {"early termination", [](Scene& s) { s.optimise.early_termination = true; }},
+      {"empty-space skipping", [](Scene& s) { s.optimise.empty_space_skipping = true; }},
+      {"all but reprojection",
+       [](Scene& s) {
+         s.optimise = {true, true, true, true, true};
+       }},
+      {"all",
+       [](Scene& s) {
+         s.optimise = {true, true, true, true, true};
+         s.temporal.enabled = true;
+       }},
+  };
+  return list;
+}
+
+const char* const k_views[3] = {"bench-horizon", "bench-40", "bench-90"};
+const char* const k_view_titles[3] = {"horizon", "40° up", "90° up (zenith)"};
+
+Scene configured(const char* view, const Config& config) {
+  Scene s = embedded_scene(view);
+  s.optimise = {false, false, false, false, false};
+  s.temporal.enabled = false;
+  s.god_rays.enabled = false;  // not part of the thesis's measurement
+  config.apply(s);
+  return s;
+}
+
+struct Cell {
+  double ms = 0;
+  gpu::CloudCounters counters{};
+};
+
+std::vector<std::pair<uint32_t, uint32_t>> parse_resolutions(const std::string& text) {
+  std::vector<std::pair<uint32_t, uint32_t>> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    unsigned w = 0, h = 0;
+    char x = 0;
+    std::stringstream parse(item);
+    if (!(parse >> w >> x >> h) || x != 'x' || w == 0 || h == 0 || w > 16384 || h > 16384 ||
+        !parse.eof())
+      throw InputError("--resolutions: '" + item + "' is not WIDTHxHEIGHT (1 to 16384)");
+    out.emplace_back(w, h);
+  }
+  if (out.empty()) throw InputError("--resolutions is empty");
+  return out;
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// Grouped bars of the speed-ups, one group per configuration, one bar per view.
+std::string speedup_chart(const std::vector<std::array<Cell, 3>>& table) {
+  const int width = 900, height = 420, left = 60, bottom = 150, top = 30;
+  double max_speedup = 1;
+  for (const auto& row : table)
+    for (int v = 0; v < 3; ++v) max_speedup = std::max(max_speedup, table[0][v].ms / row[v].ms);
+  const double scale = (height - bottom - top) / max_speedup;
+  const char* colors[3] = {"#4e79a7", "#f28e2b", "#59a14f"};
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"" << left << "\" y=\"18\" font-size=\"14\">Speed-up over no optimisation "
+      << "(higher is better)</text>\n";
+  const double group = double(width - left - 20) / table.size();
+  const double baseline = height - bottom;
+  for (double tick = 1; tick <= max_speedup; tick *= 2) {
+    double y = baseline - tick * scale;
+    svg << "<line x1=\"" << left << "\" x2=\"" << width - 20 << "\" y1=\"" << y << "\" y2=\"" << y
+        << "\" stroke=\"#ddd\"/><text x=\"" << left - 8 << "\" y=\"" << y + 4
+        << "\" text-anchor=\"end\">" << tick << "x</text>\n";
+  }
+  for (size_t c = 0; c < table.size(); ++c) {
+    double x0 = left + c * group + group * 0.15;
+    double bar = group * 0.7 / 3;
+    for (int v = 0; v < 3; ++v) {
+      double s = table[0][v].ms / table[c][v].ms;
+      svg << "<rect x=\"" << x0 + v * bar << "\" y=\"" << baseline - s * scale << "\" width=\""
+          << bar - 1 << "\" height=\"" << s * scale << "\" fill=\"" << colors[v] << "\"><title>"
+          << configs()[c].name << ", " << k_view_titles[v] << ": " << fmt("%.2f", s)
+          << "x</title></rect>\n";
+    }
+    svg << "<text transform=\"translate(" << x0 + group * 0.35 << "," << baseline + 12
+        << ") rotate(40)\">" << configs()[c].name << "</text>\n";
+  }
+  for (int v = 0; v < 3; ++v)
+    svg << "<rect x=\"" << width - 200 << "\" y=\"" << 30 + 18 * v
+        << "\" width=\"12\" height=\"12\" fill=\"" << colors[v] << "\"/><text x=\"" << width - 182
+        << "\" y=\"" << 40 + 18 * v << "\">" << k_view_titles[v] << "</text>\n";
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  write_file_atomically(path, {reinterpret_cast<const uint8_t*>(text.data()), text.size()});
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& options) {
+  std::vector<std::pair<uint32_t, uint32_t>> resolutions = parse_resolutions(options.resolutions);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(options.out_dir, ec))
+    throw InputError("output folder '" + options.out_dir + "' does not exist");
+  Context context({.validation = options.gpu.validation, .device_name = options.gpu.device});
+  Renderer renderer(context);
+  Progress progress("measurement");
+  const uint32_t total =
+      static_cast<uint32_t>(configs().size() * 3 * options.rounds + resolutions.size());
+  uint32_t done = 0;
+
+  std::vector<std::array<Cell, 3>> table(configs().size());
+  std::string device, driver;
+  // Rounds go through the whole matrix in turn, so a slow spell of the machine hits one
+  // round's cells, not one configuration; each cell keeps its fastest median.
+  for (uint32_t round = 0; round < options.rounds; ++round)
+    for (size_t c = 0; c < configs().size(); ++c)
+      for (int v = 0; v < 3; ++v) {
+        ProfileResult r = renderer.profile({.frame = {.scene = configured(k_views[v], configs()[c]),
+                                                      .width = options.width,
+                                                      .height = options.height},
+                                            .frames = options.frames},
+                                           options.warmup);
+        std::vector<double> ms;
+        for (const FrameTiming& f : r.frames) ms.push_back(f.gpu_ms);
+        double cell_ms = median(ms);
+        if (round == 0 || cell_ms < table[c][v].ms) table[c][v] = {cell_ms, r.counters};
+        device = r.device;
+        driver = r.driver;
+        progress(++done, total);
+      }
+
+  // Cost of each pass by resolution, all optimisations on, the 40-degree view.
+  std::vector<ProfileResult> by_resolution;
+  for (auto [w, h] : resolutions) {
+    by_resolution.push_back(renderer.profile(
+        {.frame = {.scene = configured("bench-40", configs().back()), .width = w, .height = h},
+         .frames = options.frames},
+        options.warmup));
+    progress(++done, total);
+  }
+
+  char date[32];
+  std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
+  std::ostringstream md, csv;
+  md << "# Nimbus benchmark\n\n"
+     << "Device: " << device << " (" << driver << "). Date: " << date << ". Resolution "
+     << options.width << "x" << options.height << "; each cell is the median GPU time of "
+     << options.frames << " frames after " << options.warmup << " warm-up, the fastest of "
+     << options.rounds
+     << " interleaved rounds; speed-up (x) against \"no optimisation\" in the same run. God rays "
+        "off, as in the thesis.\n\n";
+  md << "| configuration |";
+  for (const char* t : k_view_titles) md << " " << t << " ms | FPS | x |";
+  md << "\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  csv << "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,light_"
+         "samples\n";
+  for (size_t c = 0; c < table.size(); ++c) {
+    md << "| " << configs()[c].name << " |";
+    for (int v = 0; v < 3; ++v) {
+      const Cell& cell = table[c][v];
+      double speedup = table[0][v].ms / cell.ms;
+      md << " " << fmt("%.2f", cell.ms) << " | " << fmt("%.1f", 1000.0 / cell.ms) << " | "
+         << fmt("%.2f", speedup) << " |";
+      csv << '"' << configs()[c].name << "\"," << k_views[v] << "," << cell.ms << ","
+          << 1000.0 / cell.ms << "," << speedup << "," << cell.counters.rays << ","
+          << cell.counters.steps << "," << cell.counters.density_samples << ","
+          << cell.counters.cheap_samples << "," << cell.counters.light_samples << "\n";
+    }
+    md << "\n";
+  }
+  md << "\n![speed-ups](speedups.svg)\n\n## Work per frame, counted by the cloud pass\n\n"
+     << "| configuration | view | rays | steps | density samples | cheap samples | light samples "
+        "|\n"
+     << "|---|---|---:|---:|---:|---:|---:|\n";
+  for (size_t c = 0; c < table.size(); ++c)
+    for (int v = 0; v < 3; ++v) {
+      const auto& k = table[c][v].counters;
+      md << "| " << configs()[c].name << " | " << k_view_titles[v] << " | " << k.rays << " | "
+         << k.steps << " | " << k.density_samples << " | " << k.cheap_samples << " | "
+         << k.light_samples << " |\n";
+    }
+  md << "\n## Cost of each pass by resolution (all optimisations, 40° view)\n\n| pass |";
+  for (auto [w, h] : resolutions) md << " " << w << "x" << h << " ms |";
+  md << "\n|---|";
+  for (size_t i = 0; i < resolutions.size(); ++i) md << "---:|";
+  md << "\n";
+  std::vector<std::vector<PassSummary>> summaries;
+  for (const ProfileResult& r : by_resolution) summaries.push_back(summarize(r));
+  for (size_t p = 0; p < summaries.front().size(); ++p) {
+    md << "| " << summaries.front()[p].name << " |";
+    for (const auto& s : summaries)
+      md << " " << (p < s.size() ? fmt("%.3f", s[p].median_ms) : "") << " |";
+    md << "\n";
+  }
+  md << "| transient memory, aliased |";
+  for (const ProfileResult& r : by_resolution)
+    md << " " << fmt("%.2f", r.transient_bytes / 1048576.0) << " MiB |";
+  md << "\n| transient memory, not aliased |";
+  for (const ProfileResult& r : by_resolution)
+    md << " " << fmt("%.2f", r.transient_bytes_unaliased / 1048576.0) << " MiB |";
+  md << "\n";
+
+  const std::filesystem::path dir = options.out_dir;
+  write_text(dir / "bench.md", md.str());
+  write_text(dir / "bench.csv", csv.str());
+  write_text(dir / "speedups.svg", speedup_chart(table));
+  std::printf("%s", md.str().c_str());
+  std::fprintf(stderr, "wrote bench.md, bench.csv, speedups.svg to %s\n", options.out_dir.c_str());
+  return exit_status(context);
+}
+
+}  // namespace nimbus

@@ -1,0 +1,47 @@
+// nimbus profile: per-pass GPU timing of a scene, as a table, CSV and a Chrome trace.
+#include <cstdio>
+
+#include "app/commands.h"
+#include "app/progress.h"
+#include "io/image_writer.h"
+#include "renderer/renderer.h"
+#include "timing/capture_files.h"
+#include "vk/context.h"
+
+namespace nimbus {
+
+int run_profile(const ProfileOptions& options) {
+  Scene scene;
+  try {
+    scene = resolve_scene(options.scene);
+    if (options.no_temporal) scene.temporal.enabled = false;
+    for (const std::string& path : {options.csv, options.trace})
+      if (!path.empty()) {
+        std::filesystem::path parent = std::filesystem::path(path).parent_path();
+        std::error_code ec;
+        if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+          throw InputError("output folder '" + parent.string() + "' does not exist");
+      }
+  } catch (const SceneError& e) {
+    throw InputError(e.what());
+  }
+  Context context({.validation = options.gpu.validation, .device_name = options.gpu.device});
+  Renderer renderer(context);
+  Progress progress;
+  ProfileResult result =
+      renderer.profile({.frame = {.scene = scene, .width = options.width, .height = options.height},
+                        .frames = options.frames},
+                       options.warmup, std::ref(progress));
+  const std::string settings =
+      "scene " + (options.scene.empty() ? "cumulus" : options.scene) + ", " +
+      std::to_string(options.width) + "x" + std::to_string(options.height) + ", temporal " +
+      (scene.temporal.enabled ? "on" : "off") + ", " + std::to_string(options.frames) +
+      " frames after " + std::to_string(options.warmup) + " warm-up";
+  std::printf("%s, %s\n%s\n", result.device.c_str(), result.driver.c_str(), settings.c_str());
+  std::printf("%s", pass_table(result).c_str());
+  if (!options.csv.empty()) write_timing_csv(options.csv, result);
+  if (!options.trace.empty()) write_chrome_trace(options.trace, result, settings);
+  return exit_status(context);
+}
+
+}  // namespace nimbus

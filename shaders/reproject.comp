@@ -1,0 +1,89 @@
+#version 460
+// Temporal reprojection [8.2]: the full-resolution clouds from this frame's quarter-resolution
+// samples and the previous frame's result (a history image).
+//
+// For each pixel: find where its cloud was last frame (the cloud's depth along this frame's
+// ray, moved back by the wind, projected with the previous frame's camera), fetch the history
+// there, clip it to the box of this frame's nearby samples (so cloud edges that moved leave no
+// trail), then blend in this frame's sample where this pixel was traced. Off-screen or first
+// frame: the upsampled current samples alone. A static view converges to the mean of each
+// pixel's jittered samples, i.e. to the full-resolution image.
+#include "shared/gpu_params.h"
+
+layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
+layout(set = 0, binding = 0) uniform Frame { FrameParams f; };
+layout(set = 0, binding = 1) uniform sampler2D current;        // quarter resolution
+layout(set = 0, binding = 2) uniform sampler2D current_depth;  // quarter resolution
+layout(set = 0, binding = 3) uniform sampler2D history;        // previous frame, full resolution
+layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D result;
+
+#include "shared/sky.glsl"
+
+// Where a world point appeared on the previous frame's screen, in uv; z < 0 when behind it.
+vec3 previous_uv(vec3 world) {
+  vec3 d = world - f.prev_camera_position.xyz;
+  float z = dot(d, f.prev_camera_forward.xyz);
+  vec2 ndc = vec2(dot(d, f.prev_camera_right.xyz) / (z * f.prev_camera_right.w),
+                  -dot(d, f.prev_camera_up.xyz) / (z * f.prev_camera_up.w));
+  return vec3(ndc * 0.5 + 0.5, z);
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 size = ivec2(f.width, f.height);
+  if (pixel.x >= size.x || pixel.y >= size.y) return;
+  ivec2 offset = ivec2(f.trace_offset_x, f.trace_offset_y);
+  ivec2 quarter_size = textureSize(current, 0);
+  ivec2 cell = (pixel - offset) / 2;
+  bool traced = all(equal((pixel - offset) & 1, ivec2(0))) && all(greaterThanEqual(pixel, offset));
+
+  // This frame's estimate: the exact sample where traced, else bilinear between samples (which
+  // sit at 2 * cell + offset + 0.5 in full-resolution pixels).
+  vec2 quarter_uv = ((vec2(pixel - offset) * 0.5) + 0.5) / vec2(quarter_size);
+  vec4 now = traced ? texelFetch(current, cell, 0) : textureLod(current, quarter_uv, 0.0);
+  float depth = traced ? texelFetch(current_depth, cell, 0).r : textureLod(current_depth, quarter_uv, 0.0).r;
+
+  // Neighbourhood of this frame's samples: mean and spread of the 3x3 cells around the pixel.
+  ivec2 centre = clamp(pixel / 2, ivec2(0), quarter_size - 1);
+  vec4 m1 = vec4(0.0), m2 = vec4(0.0);
+  float far_depth = 0.0;
+  for (int y = -1; y <= 1; ++y)
+    for (int x = -1; x <= 1; ++x) {
+      ivec2 q = clamp(centre + ivec2(x, y), ivec2(0), quarter_size - 1);
+      vec4 s = texelFetch(current, q, 0);
+      m1 += s;
+      m2 += s * s;
+      far_depth = max(far_depth, texelFetch(current_depth, q, 0).r);
+    }
+  m1 /= 9.0;
+  vec4 sigma = sqrt(max(m2 / 9.0 - m1 * m1, vec4(0.0)));
+
+  vec4 outcome = now;
+  if (f.temporal.z > 0.0) {
+    // Where was this pixel's cloud last frame? Clear pixels use the nearby cloud's depth (an
+    // edge moving in), or the middle of the shell.
+    vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(size));
+    if (depth <= 0.0) depth = far_depth;
+    if (depth <= 0.0) {
+      vec2 span = shell_interval(f.camera_position.w, dir.y, f.shell.x, f.shell.y);
+      depth = span.y > span.x ? mix(span.x, min(span.y, span.x + f.shell.z), 0.3) : 1e5;
+    }
+    vec3 world = f.camera_position.xyz + dir * depth;
+    world.xz -= f.wind.xy - f.prev_wind.xy;  // the wind carried the cloud here since last frame
+    vec3 prev = previous_uv(world);
+    if (prev.z > 0.0 && all(greaterThanEqual(prev.xy, vec2(0.0))) && all(lessThanEqual(prev.xy, vec2(1.0)))) {
+      // How far this pixel's content moved since last frame, in pixels. Moving content gets a
+      // tighter clip box and more of this frame's samples: history that lags behind would
+      // otherwise show as a 2x2 checker where traced and untraced pixels meet.
+      float motion = length((prev.xy - (vec2(pixel) + 0.5) / vec2(size)) * vec2(size));
+      float gamma = mix(f.temporal.y, 1.0, saturate(motion * 0.5));
+      vec4 box_min = m1 - gamma * sigma - 0.002, box_max = m1 + gamma * sigma + 0.002;
+      vec4 past = clamp(textureLod(history, prev.xy, 0.0), box_min, box_max);
+      float fresh = saturate(motion * 0.25);
+      // Where traced, this frame's sample joins the running mean (more of it as motion grows);
+      // elsewhere the clipped history stands.
+      outcome = traced ? mix(past, now, max(f.temporal.x, fresh)) : past;
+    }
+  }
+  imageStore(result, pixel, outcome);
+}

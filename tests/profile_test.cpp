@@ -1,0 +1,159 @@
+// Timing capture: per-pass GPU times that add up to the frame and agree with the host's wall
+// clock; `nimbus profile` and `nimbus bench` writing well-formed CSV, Chrome trace JSON,
+// Markdown and SVG (at tiny sizes: the benchmark itself is not a test).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "gpu_test_support.h"
+#include "renderer/renderer.h"
+#include "timing/capture_files.h"
+
+namespace nimbus {
+namespace {
+namespace fs = std::filesystem;
+using testing::validated_context;
+using testing::ValidationGuard;
+
+TEST(PassTimer, PassesAddUpToTheFrameAndTheFrameToTheWallClock) {
+  ValidationGuard guard;
+  Renderer renderer(validated_context());
+  Scene scene = embedded_scene("bench-40");
+  scene.temporal.enabled = false;  // a heavier frame: timing overheads matter less
+  ProfileResult r =
+      renderer.profile({.frame = {.scene = scene, .width = 160, .height = 90}, .frames = 4}, 1);
+  ASSERT_EQ(r.frames.size(), 4u);
+  ASSERT_EQ(r.wall_ms.size(), 4u);
+  for (size_t i = 0; i < r.frames.size(); ++i) {
+    const FrameTiming& f = r.frames[i];
+    double sum = 0;
+    for (const PassTiming& p : f.passes) {
+      EXPECT_GE(p.gpu_ms, 0.0) << p.name;
+      sum += p.gpu_ms;
+    }
+    EXPECT_NEAR(sum, f.gpu_ms, 1e-6);
+    EXPECT_EQ(f.frame, i + 1);  // warm-up frame 0 is not reported
+    // The GPU's time fits inside the host's submit-to-fence time, and is most of it.
+    EXPECT_LE(f.gpu_ms, r.wall_ms[i] * 1.05 + 0.5) << "frame " << f.frame;
+    EXPECT_GE(f.gpu_ms, r.wall_ms[i] * 0.5) << "frame " << f.frame;
+  }
+  // The cloud trace is the expensive pass.
+  auto rows = summarize(r);
+  auto trace = std::find_if(rows.begin(), rows.end(),
+                            [](const PassSummary& s) { return s.name == "cloud trace"; });
+  ASSERT_NE(trace, rows.end());
+  EXPECT_GT(trace->share, 0.5);
+  std::printf("%s", pass_table(r).c_str());
+}
+
+int run(const std::string& args, std::string* output = nullptr) {
+  std::string cmd = std::string(NIMBUS_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  std::string out;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  int status = pclose(pipe);
+  if (output) *output = out;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::string> lines(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+size_t columns(const std::string& csv_line) {
+  size_t n = 1;
+  bool quoted = false;
+  for (char c : csv_line) {
+    if (c == '"') quoted = !quoted;
+    n += !quoted && c == ',';
+  }
+  return n;
+}
+
+fs::path out_dir(const char* name) {
+  fs::path d = fs::path(NIMBUS_TEST_OUTPUT_DIR) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(ProfileCommand, WritesCsvAndAChromeTraceWithOneEventPerPassPerFrame) {
+  fs::path dir = out_dir("profile");
+  std::string output;
+  ASSERT_EQ(run("profile --validation --scene bench-40 --width 32 --height 18 --frames 3 --warmup "
+                "1 --csv " +
+                    (dir / "t.csv").string() + " --trace " + (dir / "t.json").string(),
+                &output),
+            0)
+      << output;
+  EXPECT_NE(output.find("cloud trace (quarter)"), std::string::npos) << output;
+
+  auto csv = lines(dir / "t.csv");
+  ASSERT_GT(csv.size(), 1u);
+  EXPECT_EQ(csv[0], "frame,pass,gpu_begin_ms,gpu_ms,cpu_record_ms");
+  for (size_t i = 1; i < csv.size(); ++i) EXPECT_EQ(columns(csv[i]), 5u) << csv[i];
+  const size_t passes = (csv.size() - 1) / 3;
+  EXPECT_EQ(csv.size() - 1, passes * 3);
+
+  std::ifstream in(dir / "t.json");
+  nlohmann::json trace = nlohmann::json::parse(in);  // throws (fails) if not valid JSON
+  ASSERT_TRUE(trace["traceEvents"].is_array());
+  size_t gpu = 0, cpu = 0;
+  std::set<int> frames;
+  for (const auto& e : trace["traceEvents"]) {
+    ASSERT_TRUE(e.contains("ph") && e.contains("pid") && e.contains("tid") && e.contains("name"));
+    if (e["ph"] != "X") continue;
+    ASSERT_TRUE(e["ts"].is_number() && e["dur"].is_number());
+    EXPECT_GE(e["dur"].get<double>(), 0.0);
+    frames.insert(e["args"]["frame"].get<int>());
+    (e["cat"] == "gpu" ? gpu : cpu) += 1;
+  }
+  EXPECT_EQ(gpu, passes * 3);
+  EXPECT_EQ(cpu, passes * 3);
+  EXPECT_EQ(frames, (std::set<int>{1, 2, 3}));
+}
+
+TEST(BenchCommand, WritesTheTablesAndTheChart) {
+  fs::path dir = out_dir("bench");
+  std::string output;
+  ASSERT_EQ(
+      run("bench --width 16 --height 9 --frames 1 --warmup 0 --resolutions 16x9,32x18 --out-dir " +
+              dir.string(),
+          &output),
+      0)
+      << output;
+  auto csv = lines(dir / "bench.csv");
+  ASSERT_EQ(csv.size(), 1u + 9 * 3);
+  EXPECT_EQ(csv[0],
+            "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,light_"
+            "samples");
+  for (size_t i = 1; i < csv.size(); ++i) EXPECT_EQ(columns(csv[i]), 10u) << csv[i];
+  std::ifstream md_in(dir / "bench.md");
+  std::string md((std::istreambuf_iterator<char>(md_in)), {});
+  for (const char* row : {"| no optimisation |", "| all but reprojection |", "| all |", "16x9 ms",
+                          "32x18 ms", "transient memory, aliased"})
+    EXPECT_NE(md.find(row), std::string::npos) << row;
+  std::ifstream svg_in(dir / "speedups.svg");
+  std::string svg((std::istreambuf_iterator<char>(svg_in)), {});
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+TEST(BenchCommand, BadResolutionsAreRejected) {
+  std::string output;
+  EXPECT_EQ(run("bench --resolutions 320x --out-dir /tmp", &output), 2);
+  EXPECT_NE(output.find("--resolutions: '320x' is not WIDTHxHEIGHT"), std::string::npos) << output;
+}
+
+}  // namespace
+}  // namespace nimbus
