@@ -78,15 +78,18 @@ add_library(nimbus_engine STATIC
   passes/composite_pass.cpp
   passes/accumulate_pass.cpp
   passes/tonemap_pass.cpp
-  passes/readback_pass.cpp)
+  passes/readback_pass.cpp
+  passes/present_pass.cpp
+  engine/window/window.cpp
+  engine/ui/ui_layer.cpp)
 target_include_directories(nimbus_engine PUBLIC
   ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(nimbus_engine PUBLIC
   Vulkan::Vulkan glm::glm OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::STB
-  nimbus_shaders nimbus_scenes)
+  glfw PkgConfig::IMGUI nimbus_shaders nimbus_scenes)
 
 add_executable(nimbus engine/app/main.cpp engine/app/render_command.cpp
-  engine/app/profile_command.cpp engine/app/bench_command.cpp)
+  engine/app/profile_command.cpp engine/app/bench_command.cpp engine/app/demo_command.cpp)
 target_link_libraries(nimbus PRIVATE nimbus_engine CLI11::CLI11)
 if(NIMBUS_SANITIZE)
   target_sources(nimbus PRIVATE engine/app/sanitizer_options.cpp)

@@ -88,6 +88,9 @@ ImageHandle add_accumulate_pass(RenderGraph& graph, PipelineCache& pipelines, Im
 ImageHandle add_tonemap_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle hdr,
                              float exposure, bool raw);
 
+// Blits the finished frame (tonemapped RGBA8) into the swapchain image for presentation.
+void add_present_pass(RenderGraph& graph, ImageHandle frame, ImageHandle swapchain_image);
+
 // Copies `image` (level 0) or `source` buffer into the imported host-visible `buffer` and marks
 // the buffer as the frame's output, read by the host after the frame.
 void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffer);

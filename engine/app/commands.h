@@ -76,7 +76,21 @@ struct BenchOptions {
   std::string out_dir = "bench";
 };
 
+struct DemoOptions {
+  GpuOptions gpu;
+  std::string scene;
+  uint32_t width = 1280;
+  uint32_t height = 720;
+  std::string present = "fifo";
+  uint32_t frames = 0;  // 0: until the window closes
+  std::string screenshot;
+  bool no_ui = false;
+  std::string resize_at;  // "FRAME:WxH": resize the window at that frame (tests)
+  int minimize_at = -1;   // minimise the window at that frame, restore 3 frames later (tests)
+};
+
 int run_render(const RenderOptions& options);
+int run_demo(const DemoOptions& options);
 int run_profile(const ProfileOptions& options);
 int run_bench(const BenchOptions& options);
 

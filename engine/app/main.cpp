@@ -106,6 +106,29 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   add_gpu_options(*bench_cmd, bench.gpu);
 
+  DemoOptions demo;
+  CLI::App* demo_cmd = app.add_subcommand("demo", "fly through the clouds and tune them live");
+  demo_cmd->add_option("--scene", demo.scene, "scene JSON file or shipped scene name");
+  demo_cmd->add_option("--width", demo.width, "window width")
+      ->check(CLI::Range(64u, 16384u))
+      ->capture_default_str();
+  demo_cmd->add_option("--height", demo.height, "window height")
+      ->check(CLI::Range(64u, 16384u))
+      ->capture_default_str();
+  demo_cmd->add_option("--present", demo.present, "swapchain present mode")
+      ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}))
+      ->capture_default_str();
+  demo_cmd->add_option("--frames", demo.frames, "exit after this many frames (0: when closed)")
+      ->capture_default_str();
+  demo_cmd->add_option("--screenshot", demo.screenshot,
+                       "after the last frame (and on F12), save the presented image (.png) or "
+                       "the frame's linear HDR (.exr)");
+  demo_cmd->add_flag("--no-ui", demo.no_ui, "hide the panels");
+  demo_cmd->add_option("--resize-at", demo.resize_at, "FRAME:WxH, resize the window then (tests)");
+  demo_cmd->add_option("--minimize-at", demo.minimize_at,
+                       "minimise the window at this frame and restore it 3 frames later (tests)");
+  add_gpu_options(*demo_cmd, demo.gpu);
+
   BakeNoiseOptions bake;
   CLI::App* bake_cmd = app.add_subcommand("bake-noise", "bake the noise volumes and save them");
   bake_cmd->add_option("--out", bake.out, "folder to write base.nvol, detail.nvol, noise2d.nvol")
@@ -145,6 +168,7 @@ int main(int argc, char** argv) {
   try {
     if (render_cmd->parsed()) return run_render(render);
     if (bake_cmd->parsed()) return run_bake_noise(bake);
+    if (demo_cmd->parsed()) return run_demo(demo);
     if (profile_cmd->parsed()) return run_profile(profile);
     if (bench_cmd->parsed()) return run_bench(bench);
     if (devices_cmd->parsed()) return run_devices(devices);

@@ -14,7 +14,7 @@ constexpr VkImageUsageFlags k_storage_image = VK_IMAGE_USAGE_STORAGE_BIT;
 constexpr VkBufferUsageFlags k_storage_buffer = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
 // Rows in the order of enum Access.
-constexpr std::array<AccessInfo, 10> k_table = {{
+constexpr std::array<AccessInfo, 11> k_table = {{
     // name, stage, access, layout, reads, writes, image_ok, buffer_ok, image usage, buffer usage
     {"storage-read", k_compute, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, true,
      false, true, true, k_storage_image, k_storage_buffer},
@@ -38,9 +38,14 @@ constexpr std::array<AccessInfo, 10> k_table = {{
      VK_IMAGE_LAYOUT_UNDEFINED, true, false, false, true, 0, 0},
     {"host-write", VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
      VK_IMAGE_LAYOUT_UNDEFINED, false, true, false, true, 0, 0},
-    // The presentation engine waits on a semaphore; the barrier only needs the layout.
-    {"present", VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, true,
-     false, true, false, 0, 0},
+    // Presentation is ordered by semaphores signalled and waited at ALL_COMMANDS: the stage here
+    // makes the barriers around it chain with those waits.
+    {"present", VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
+     VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, true, false, true, false, 0, 0},
+    {"color-attachment", VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+     VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, true, true, true, false,
+     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0},
 }};
 
 template <typename Flags, size_t N>
@@ -65,7 +70,8 @@ const AccessInfo& access_info(Access access) {
 }
 
 std::string stage_names(VkPipelineStageFlags2 stages) {
-  static const std::array<std::pair<VkPipelineStageFlags2, const char*>, 4> names = {{
+  static const std::array<std::pair<VkPipelineStageFlags2, const char*>, 5> names = {{
+      {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, "ALL_COMMANDS"},
       {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, "COMPUTE"},
       {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, "TRANSFER"},
       {VK_PIPELINE_STAGE_2_HOST_BIT, "HOST"},
@@ -75,7 +81,8 @@ std::string stage_names(VkPipelineStageFlags2 stages) {
 }
 
 std::string access_names(VkAccessFlags2 access) {
-  static const std::array<std::pair<VkAccessFlags2, const char*>, 9> names = {{
+  static const std::array<std::pair<VkAccessFlags2, const char*>, 10> names = {{
+      {VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT, "COLOR_ATTACHMENT_READ"},
       {VK_ACCESS_2_SHADER_STORAGE_READ_BIT, "STORAGE_READ"},
       {VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, "STORAGE_WRITE"},
       {VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, "SAMPLED_READ"},

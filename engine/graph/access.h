@@ -20,6 +20,7 @@ enum class Access : uint8_t {
   HostRead,          // read by the CPU after the frame's fence (readback buffers)
   HostWrite,         // written by the CPU before submission (staging buffers)
   Present,           // handed to the swapchain
+  ColorAttachment,   // drawn into by a render pass (the UI), loading what is there
 };
 
 struct AccessInfo {

@@ -241,7 +241,8 @@ class Simulator {
     bool transient = res.kind == ResourceKind::Transient;
     // A transient's first use in a frame starts from nothing: its old contents are garbage by
     // definition, and another image may have used the memory since.
-    bool discard = transient && (!used_[r] || s.occupant != static_cast<int>(r));
+    bool discard = (transient && (!used_[r] || s.occupant != static_cast<int>(r))) ||
+                   (res.discard_each_frame && !used_[r]);  // swapchain images too
 
     Barrier b;
     b.resource = r;

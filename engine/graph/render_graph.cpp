@@ -45,6 +45,9 @@ PassBuilder& PassBuilder::transfer_src(ImageHandle h) {
 PassBuilder& PassBuilder::transfer_dst(ImageHandle h) {
   return add(h.index, true, HistorySlot::Current, Access::TransferDst);
 }
+PassBuilder& PassBuilder::color_attachment(ImageHandle h) {
+  return add(h.index, true, HistorySlot::Current, Access::ColorAttachment);
+}
 PassBuilder& PassBuilder::history_read(ImageHandle h, Access access) {
   return add(h.index, true, HistorySlot::Previous, access);
 }
@@ -116,6 +119,13 @@ ImageHandle RenderGraph::import_image(std::string name, const ImageDesc& desc,
                         .image = desc,
                         .kind = ResourceKind::Imported,
                         .imported_state = state})};
+}
+
+ImageHandle RenderGraph::import_swapchain_image(std::string name, const ImageDesc& desc) {
+  ImageHandle h = import_image(std::move(name), desc, Access::Present);
+  resources_[h.index].discard_each_frame = true;
+  mark_output(h, Access::Present);
+  return h;
 }
 
 BufferHandle RenderGraph::import_buffer(std::string name, const BufferDesc& desc,

@@ -62,6 +62,9 @@ struct ResourceDecl {
   // Imported only: the access the contents were left in before the first frame; nullopt means
   // the contents are undefined and the first use must write.
   std::optional<Access> imported_state;
+  // Imported only: the contents are thrown away at every frame's first use (a swapchain image,
+  // a different one each frame), so that use starts from an undefined layout.
+  bool discard_each_frame = false;
   bool output = false;                 // keeps its writers alive
   std::optional<Access> final_access;  // transition to this at the end of every frame
 };
@@ -93,6 +96,7 @@ class PassBuilder {
   PassBuilder& sampled_read(ImageHandle image);
   PassBuilder& transfer_src(ImageHandle image);
   PassBuilder& transfer_dst(ImageHandle image);
+  PassBuilder& color_attachment(ImageHandle image);
   // Reads the previous frame's contents of a history image (sampled or storage read).
   PassBuilder& history_read(ImageHandle image, Access access = Access::SampledRead);
 
@@ -121,6 +125,8 @@ class RenderGraph {
   // `state`: how the contents were last used before the graph runs (nullopt: undefined).
   ImageHandle import_image(std::string name, const ImageDesc& desc,
                            std::optional<Access> state = std::nullopt);
+  // A presentable image: contents discarded each frame, presented at the end of it.
+  ImageHandle import_swapchain_image(std::string name, const ImageDesc& desc);
   BufferHandle import_buffer(std::string name, const BufferDesc& desc,
                              std::optional<Access> state = std::nullopt);
 

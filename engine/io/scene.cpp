@@ -62,9 +62,10 @@ const std::vector<KeyBinding>& bindings() {
              "view direction: 0 north (-z), 90 east (+x)", FIELD(camera.yaw_deg)),
       number("camera.pitch_deg", "degrees", -89, 89, 8, "view elevation above the horizon",
              FIELD(camera.pitch_deg)),
-      number("path.yaw_dps", "degrees/s", -360, 360, 0, "camera path: turn rate (positive: to the east)",
-             FIELD(path.yaw_dps)),
-      number("path.pitch_dps", "degrees/s", -90, 90, 0, "camera path: pitch rate", FIELD(path.pitch_dps)),
+      number("path.yaw_dps", "degrees/s", -360, 360, 0,
+             "camera path: turn rate (positive: to the east)", FIELD(path.yaw_dps)),
+      number("path.pitch_dps", "degrees/s", -90, 90, 0, "camera path: pitch rate",
+             FIELD(path.pitch_dps)),
       number("path.forward_mps", "m/s", -5000, 5000, 0,
              "camera path: horizontal speed along the initial heading", FIELD(path.forward_mps)),
       number("path.frame_s", "s", 0.001, 60, 0.0333333,
@@ -167,7 +168,8 @@ const std::vector<KeyBinding>& bindings() {
       toggle("optimise.cheap_lighting", true, "march toward the sun only inside cloud",
              FIELD(optimise.cheap_lighting)),
       toggle("temporal.enabled", true,
-             "trace a quarter of the pixels per frame and reproject the rest", FIELD(temporal.enabled)),
+             "trace a quarter of the pixels per frame and reproject the rest",
+             FIELD(temporal.enabled)),
       number("temporal.blend", "", 0.02, 1, 0.1,
              "smallest weight of a new sample in a pixel's running mean", FIELD(temporal.blend)),
       number("temporal.clip_sigma", "sigmas", 0.5, 8, 2.5,
@@ -175,8 +177,10 @@ const std::vector<KeyBinding>& bindings() {
              FIELD(temporal.clip_sigma)),
       toggle("god_rays.enabled", true, "crepuscular rays from the sun through cloud gaps",
              FIELD(god_rays.enabled)),
-      number("god_rays.strength", "x", 0, 4, 0.5, "brightness of the rays", FIELD(god_rays.strength)),
-      number("god_rays.decay", "", 0.8, 1, 0.97, "fall-off per sample along a ray", FIELD(god_rays.decay)),
+      number("god_rays.strength", "x", 0, 4, 0.5, "brightness of the rays",
+             FIELD(god_rays.strength)),
+      number("god_rays.decay", "", 0.8, 1, 0.97, "fall-off per sample along a ray",
+             FIELD(god_rays.decay)),
       number("god_rays.samples", "", 4, 128, 48, "samples per pixel toward the sun",
              FIELD(god_rays.samples), true),
       number("tonemap.exposure", "x", 0.01, 100, 1, "linear exposure before the filmic curve",
@@ -335,8 +339,8 @@ Scene scene_at_frame(const Scene& scene, uint64_t frame) {
   const double t = double(frame) * scene.path.frame_s;
   s.time_s = static_cast<float>(scene.time_s + t);
   s.camera.yaw_deg = static_cast<float>(scene.camera.yaw_deg + scene.path.yaw_dps * t);
-  s.camera.pitch_deg =
-      static_cast<float>(std::clamp(scene.camera.pitch_deg + scene.path.pitch_dps * t, -89.0, 89.0));
+  s.camera.pitch_deg = static_cast<float>(
+      std::clamp(scene.camera.pitch_deg + scene.path.pitch_dps * t, -89.0, 89.0));
   const double heading = scene.camera.yaw_deg * 3.14159265358979 / 180.0;
   const double distance_km = scene.path.forward_mps * t / 1000.0;
   s.camera.east_km = static_cast<float>(scene.camera.east_km + std::sin(heading) * distance_km);
@@ -368,6 +372,26 @@ std::string scene_to_json(const Scene& scene) {
     if (auto* f = std::get_if<TextField>(&b.field)) (*node)[leaf] = (*f)(copy);
   }
   return doc.dump(2) + "\n";
+}
+
+namespace {
+template <typename Field, typename Value>
+Value* field_of(Scene& scene, const std::string& key) {
+  for (const KeyBinding& b : bindings())
+    if (b.key.key == key)
+      if (auto* f = std::get_if<Field>(&b.field)) return &(*f)(scene);
+  return nullptr;
+}
+}  // namespace
+
+float* scene_number(Scene& scene, const std::string& key) {
+  return field_of<NumberField, float>(scene, key);
+}
+bool* scene_switch(Scene& scene, const std::string& key) {
+  return field_of<SwitchField, bool>(scene, key);
+}
+std::string* scene_text(Scene& scene, const std::string& key) {
+  return field_of<TextField, std::string>(scene, key);
 }
 
 std::string scene_keys_markdown() {

@@ -109,6 +109,11 @@ Scene scene_at_frame(const Scene& scene, uint64_t frame);
 // The scene as JSON with every key (for saving from the demo, and round-trip tests).
 std::string scene_to_json(const Scene& scene);
 
+// The field behind a key, for editors (the demo's panels); null if the key is of another type.
+float* scene_number(Scene& scene, const std::string& key);
+bool* scene_switch(Scene& scene, const std::string& key);
+std::string* scene_text(Scene& scene, const std::string& key);
+
 // Markdown table of scene_keys(), for docs.
 std::string scene_keys_markdown();
 

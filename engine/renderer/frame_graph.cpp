@@ -12,7 +12,8 @@ FrameGraph build_frame_graph(RenderGraph& graph, PipelineCache& pipelines,
   FrameGraph frame;
   BufferHandle params =
       add_frame_params_pass(graph, [settings](uint64_t f, const gpu::FrameParams* previous) {
-        gpu::FrameParams p = make_frame_params(scene_at_frame(settings.scene, f), settings.width,
+        const Scene& now = settings.live ? *settings.live : settings.scene;
+        gpu::FrameParams p = make_frame_params(scene_at_frame(now, f), settings.width,
                                                settings.height, f, settings.debug_view);
         link_previous(p, previous);
         return p;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include "graph/render_graph.h"
 #include "io/scene.h"
@@ -16,6 +17,10 @@ struct FrameSettings {
   uint32_t width = 1280;
   uint32_t height = 720;
   uint32_t debug_view = NIMBUS_VIEW_NONE;
+  // When set, every frame's parameters come from this scene as it stands then (the demo's
+  // camera and time); what the graph is built from (sizes, temporal on/off, exposure) from
+  // `scene`.
+  std::shared_ptr<const Scene> live;
 };
 
 struct FrameGraph {

@@ -133,12 +133,7 @@ void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing,
                    const std::function<void(GpuGraph&)>& bind, std::string* plan_text,
                    ProfileResult* profile, uint32_t warmup) {
   GpuGraph gpu(context_, allocator_, samplers_, std::move(graph));
-  for (int i = 0; i < 3; ++i)
-    gpu.bind_import(
-        ImageHandle{static_cast<uint32_t>(gpu.graph().find_resource(noise_->images[i].name()))},
-        noise_->images[i]);
-  gpu.bind_import(ImageHandle{static_cast<uint32_t>(gpu.graph().find_resource("weather map"))},
-                  noise_->weather);
+  bind_textures(gpu);
   bind(gpu);
   gpu.build({.aliasing = aliasing});
   std::unique_ptr<PassTimer> timer;
@@ -167,9 +162,41 @@ void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing,
     }
     if (after_frame) after_frame(f);
   }
+  textures_ready();
+  if (plan_text) *plan_text = describe(gpu.graph(), gpu.plan());
+}
+
+void Renderer::bind_textures(GpuGraph& gpu) {
+  for (int i = 0; i < 3; ++i)
+    gpu.bind_import(
+        ImageHandle{static_cast<uint32_t>(gpu.graph().find_resource(noise_->images[i].name()))},
+        noise_->images[i]);
+  gpu.bind_import(ImageHandle{static_cast<uint32_t>(gpu.graph().find_resource("weather map"))},
+                  noise_->weather);
+}
+
+void Renderer::textures_ready() {
   noise_->ready = true;
   noise_->pending.clear();
-  if (plan_text) *plan_text = describe(gpu.graph(), gpu.plan());
+}
+
+std::unique_ptr<Renderer::LiveGraph> Renderer::build_live(
+    const FrameSettings& settings,
+    const std::function<void(RenderGraph&, const FrameGraph&)>& extend,
+    const std::function<void(GpuGraph&)>& bind) {
+  auto live = std::make_unique<LiveGraph>();
+  RenderGraph graph;
+  CloudTextureHandles textures = import_textures(graph, settings.scene, live->staging);
+  live->frame = build_frame_graph(graph, pipelines_, settings, textures);
+  extend(graph, live->frame);
+  live->gpu = std::make_unique<GpuGraph>(context_, allocator_, samplers_, std::move(graph));
+  bind_textures(*live->gpu);
+  for (const auto& b : live->staging)
+    live->gpu->bind_import(
+        BufferHandle{static_cast<uint32_t>(live->gpu->graph().find_resource(b->name()))}, *b);
+  bind(*live->gpu);
+  live->gpu->build();
+  return live;
 }
 
 RenderResult Renderer::render(const RenderRequest& request, const ProgressFn& progress) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "graph/gpu_graph.h"
 #include "renderer/frame_graph.h"
 #include "shared/gpu_params.h"
 #include "timing/pass_timer.h"
@@ -76,6 +77,20 @@ class Renderer {
   ProfileResult profile(const RenderRequest& request, uint32_t warmup,
                         const ProgressFn& progress = {});
 
+  // For interactive use: the frame's graph with the cloud textures imported (baked or uploaded
+  // on its first frame if needed), then `extend`'s passes (present, UI, readbacks), built.
+  // `bind` binds what `extend` imported. Call textures_ready() after its first frame ran.
+  struct LiveGraph {
+    std::unique_ptr<GpuGraph> gpu;
+    FrameGraph frame;
+    std::vector<std::unique_ptr<Buffer>> staging;
+  };
+  std::unique_ptr<LiveGraph> build_live(
+      const FrameSettings& settings,
+      const std::function<void(RenderGraph&, const FrameGraph&)>& extend,
+      const std::function<void(GpuGraph&)>& bind);
+  void textures_ready();
+
   static ImageDesc base_noise_desc();
   static ImageDesc detail_noise_desc();
   static ImageDesc noise_2d_desc();
@@ -86,6 +101,7 @@ class Renderer {
                                       std::vector<std::unique_ptr<Buffer>>& staging);
   RenderResult execute(const RenderRequest& request, const ProgressFn& progress,
                        ProfileResult* profile, uint32_t warmup);
+  void bind_textures(GpuGraph& gpu);
   void run(RenderGraph graph, uint32_t frames, bool aliasing,
            const std::function<void(uint32_t)>& after_frame,
            const std::function<void(class GpuGraph&)>& bind, std::string* plan_text,

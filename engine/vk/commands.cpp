@@ -34,12 +34,26 @@ VkCommandBuffer CommandRunner::begin() {
 }
 
 void CommandRunner::submit_and_wait(uint64_t timeout_ns) {
+  submit_and_wait(VK_NULL_HANDLE, VK_NULL_HANDLE, timeout_ns);
+}
+
+void CommandRunner::submit_and_wait(VkSemaphore wait, VkSemaphore signal, uint64_t timeout_ns) {
   NIMBUS_VK(vkEndCommandBuffer(cmd_));
   VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
   cmd_info.commandBuffer = cmd_;
+  VkSemaphoreSubmitInfo wait_info{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+  wait_info.semaphore = wait;
+  wait_info.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkSemaphoreSubmitInfo signal_info{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+  signal_info.semaphore = signal;
+  signal_info.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
   submit.commandBufferInfoCount = 1;
   submit.pCommandBufferInfos = &cmd_info;
+  submit.waitSemaphoreInfoCount = wait ? 1 : 0;
+  submit.pWaitSemaphoreInfos = &wait_info;
+  submit.signalSemaphoreInfoCount = signal ? 1 : 0;
+  submit.pSignalSemaphoreInfos = &signal_info;
   NIMBUS_VK(vkQueueSubmit2(context_.queue(), 1, &submit, fence_));
   VkResult result = vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, timeout_ns);
   if (result == VK_TIMEOUT)

@@ -20,6 +20,10 @@ class CommandRunner {
   VkCommandBuffer begin();
   // Ends, submits and waits; `timeout_ns` turns a hung GPU into an error, not a hang.
   void submit_and_wait(uint64_t timeout_ns = 60ull * 1000 * 1000 * 1000);
+  // The same, waiting on `wait` (at ALL_COMMANDS) first and signalling `signal` after: the
+  // swapchain's acquire and present semaphores.
+  void submit_and_wait(VkSemaphore wait, VkSemaphore signal,
+                       uint64_t timeout_ns = 60ull * 1000 * 1000 * 1000);
 
  private:
   const Context& context_;

@@ -39,6 +39,7 @@ Image& Image::operator=(Image&& other) noexcept {
     reset();
     context_ = std::exchange(other.context_, nullptr);
     allocator_ = std::exchange(other.allocator_, nullptr);
+    owns_image_ = other.owns_image_;
     image_ = std::exchange(other.image_, VK_NULL_HANDLE);
     view_ = std::exchange(other.view_, VK_NULL_HANDLE);
     mip_views_ = std::move(other.mip_views_);
@@ -56,12 +57,26 @@ void Image::reset() {
   if (view_) vkDestroyImageView(context_->device(), view_, nullptr);
   for (VkImageView v : mip_views_) vkDestroyImageView(context_->device(), v, nullptr);
   mip_views_.clear();
-  if (image_) vkDestroyImage(context_->device(), image_, nullptr);
+  if (image_ && owns_image_) vkDestroyImage(context_->device(), image_, nullptr);
   if (allocator_) allocator_->free(memory_);
   view_ = VK_NULL_HANDLE;
   image_ = VK_NULL_HANDLE;
   context_ = nullptr;
   allocator_ = nullptr;
+}
+
+Image Image::wrap(const Context& context, VkImage image, const ImageDesc& desc,
+                  VkImageUsageFlags usage, std::string name) {
+  Image out;
+  out.context_ = &context;
+  out.owns_image_ = false;
+  out.image_ = image;
+  out.desc_ = desc;
+  out.usage_ = usage;
+  out.name_ = std::move(name);
+  context.set_name(image, VK_OBJECT_TYPE_IMAGE, out.name_);
+  out.create_view();
+  return out;
 }
 
 VkMemoryRequirements Image::memory_requirements() const {
@@ -88,8 +103,10 @@ VkImageSubresourceRange Image::range() const {
 }
 
 void Image::create_view() {
-  // Only shader access needs a view; transfer-only images have none.
-  if (!(usage_ & (VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT))) return;
+  // Only shader and attachment access need a view; transfer-only images have none.
+  if (!(usage_ & (VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT)))
+    return;
   VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   info.image = image_;
   info.viewType = desc_.is_3d() ? VK_IMAGE_VIEW_TYPE_3D : VK_IMAGE_VIEW_TYPE_2D;

@@ -19,6 +19,9 @@ class Image {
   Image() = default;
   // Creates the VkImage only; call bind() or allocate() before use.
   Image(const Context& context, const ImageDesc& desc, VkImageUsageFlags usage, std::string name);
+  // Wraps an image owned elsewhere (a swapchain's): creates a view, destroys only the view.
+  static Image wrap(const Context& context, VkImage image, const ImageDesc& desc,
+                    VkImageUsageFlags usage, std::string name);
   ~Image();
   Image(Image&& other) noexcept;
   Image& operator=(Image&& other) noexcept;
@@ -40,6 +43,7 @@ class Image {
   void reset();
   const Context* context_ = nullptr;
   Allocator* allocator_ = nullptr;
+  bool owns_image_ = true;
   VkImage image_ = VK_NULL_HANDLE;
   VkImageView view_ = VK_NULL_HANDLE;
   std::vector<VkImageView> mip_views_;  // only for storage images with several levels

@@ -1,0 +1,46 @@
+// Dear ImGui over the presented image. libimgui's Vulkan backend draws inside a render pass; this
+// one loads and stores the swapchain image and keeps it in COLOR_ATTACHMENT_OPTIMAL from start
+// to end (no layout transitions, no subpass dependencies), so the render graph plans every
+// barrier around it like any other pass's.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <vector>
+
+#include "graph/render_graph.h"
+
+struct GLFWwindow;
+
+namespace nimbus {
+
+class Context;
+class Window;
+
+class UiLayer {
+ public:
+  UiLayer(const Context& context, Window& window);
+  ~UiLayer();
+  UiLayer(const UiLayer&) = delete;
+  UiLayer& operator=(const UiLayer&) = delete;
+
+  void new_frame();  // before any ImGui:: call of the frame
+  void end_frame();  // ImGui::Render
+  // Framebuffers follow the window's swapchain; call after it may have been recreated.
+  void sync_framebuffers();
+  void set_image_index(uint32_t index) { image_index_ = index; }
+
+  // The graph pass that draws the UI into `target` (the swapchain image).
+  void add_pass(RenderGraph& graph, ImageHandle target);
+
+ private:
+  const Context& context_;
+  Window& window_;
+  VkRenderPass render_pass_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  std::vector<VkFramebuffer> framebuffers_;
+  uint32_t generation_ = 0;
+  uint32_t image_index_ = 0;
+};
+
+}  // namespace nimbus
