@@ -18,6 +18,17 @@ void add_gpu_options(CLI::App& command, nimbus::GpuOptions& gpu) {
                      "use the Vulkan device whose name contains this text (also NIMBUS_DEVICE)");
 }
 
+// --width and --height, 1 (or `min`) to 16384 pixels.
+void add_size_options(CLI::App& command, uint32_t& width, uint32_t& height, const char* what,
+                      uint32_t min = 1) {
+  command.add_option("--width", width, std::string(what) + " width in pixels")
+      ->check(CLI::Range(min, 16384u))
+      ->capture_default_str();
+  command.add_option("--height", height, std::string(what) + " height in pixels")
+      ->check(CLI::Range(min, 16384u))
+      ->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -29,12 +40,7 @@ int main(int argc, char** argv) {
   CLI::App* render_cmd = app.add_subcommand("render", "render frames offscreen and save the last");
   render_cmd->add_option("--scene", render.scene,
                          "scene JSON file, or a shipped scene's name (default: cumulus)");
-  render_cmd->add_option("--width", render.width, "image width in pixels")
-      ->check(CLI::Range(1u, 16384u))
-      ->capture_default_str();
-  render_cmd->add_option("--height", render.height, "image height in pixels")
-      ->check(CLI::Range(1u, 16384u))
-      ->capture_default_str();
+  add_size_options(*render_cmd, render.width, render.height, "image");
   render_cmd->add_option("--frames", render.frames, "frames to render; the last one is saved")
       ->check(CLI::Range(1u, 100000u))
       ->capture_default_str();
@@ -61,12 +67,7 @@ int main(int argc, char** argv) {
   ProfileOptions profile;
   CLI::App* profile_cmd = app.add_subcommand("profile", "time every render-graph pass");
   profile_cmd->add_option("--scene", profile.scene, "scene JSON file or shipped scene name");
-  profile_cmd->add_option("--width", profile.width, "image width")
-      ->check(CLI::Range(1u, 16384u))
-      ->capture_default_str();
-  profile_cmd->add_option("--height", profile.height, "image height")
-      ->check(CLI::Range(1u, 16384u))
-      ->capture_default_str();
+  add_size_options(*profile_cmd, profile.width, profile.height, "image");
   profile_cmd->add_option("--frames", profile.frames, "frames measured")
       ->check(CLI::Range(1u, 100000u))
       ->capture_default_str();
@@ -82,12 +83,7 @@ int main(int argc, char** argv) {
   BenchOptions bench;
   CLI::App* bench_cmd =
       app.add_subcommand("bench", "the thesis's benchmark: 3 views x optimisation configurations");
-  bench_cmd->add_option("--width", bench.width, "image width")
-      ->check(CLI::Range(1u, 16384u))
-      ->capture_default_str();
-  bench_cmd->add_option("--height", bench.height, "image height")
-      ->check(CLI::Range(1u, 16384u))
-      ->capture_default_str();
+  add_size_options(*bench_cmd, bench.width, bench.height, "image");
   bench_cmd->add_option("--frames", bench.frames, "frames measured per cell (median)")
       ->check(CLI::Range(1u, 10000u))
       ->capture_default_str();
@@ -109,12 +105,7 @@ int main(int argc, char** argv) {
   DemoOptions demo;
   CLI::App* demo_cmd = app.add_subcommand("demo", "fly through the clouds and tune them live");
   demo_cmd->add_option("--scene", demo.scene, "scene JSON file or shipped scene name");
-  demo_cmd->add_option("--width", demo.width, "window width")
-      ->check(CLI::Range(64u, 16384u))
-      ->capture_default_str();
-  demo_cmd->add_option("--height", demo.height, "window height")
-      ->check(CLI::Range(64u, 16384u))
-      ->capture_default_str();
+  add_size_options(*demo_cmd, demo.width, demo.height, "window", 64u);
   demo_cmd->add_option("--present", demo.present, "swapchain present mode")
       ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}))
       ->capture_default_str();
