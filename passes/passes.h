@@ -93,7 +93,10 @@ void add_present_pass(RenderGraph& graph, ImageHandle frame, ImageHandle swapcha
 
 // Copies `image` (level 0) or `source` buffer into the imported host-visible `buffer` and marks
 // the buffer as the frame's output, read by the host after the frame.
-void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffer);
+// `wanted`, when given, is asked at record time: the copy is skipped on frames it says no (the
+// demo's screenshots), while the graph's barriers around the pass stay as planned.
+void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffer,
+                       std::function<bool()> wanted = {});
 void add_buffer_readback_pass(RenderGraph& graph, BufferHandle source, BufferHandle buffer);
 
 }  // namespace nimbus

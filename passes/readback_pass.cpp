@@ -3,13 +3,15 @@
 
 namespace nimbus {
 
-void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffer) {
+void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffer,
+                       std::function<bool()> wanted) {
   const ImageDesc desc = graph.resource(image.index).image;
   graph.mark_output(buffer, Access::HostRead);
   graph.add_pass("readback " + graph.resource(image.index).name)
       .transfer_src(image)
       .transfer_dst(buffer)
       .execute([=](PassContext& ctx) {
+        if (wanted && !wanted()) return;
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {desc.width, desc.height, desc.depth};

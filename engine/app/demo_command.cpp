@@ -151,6 +151,7 @@ int run_demo(const DemoOptions& options) {
   uint32_t built_generation = 0;
   uint64_t graph_frame = 0, frame = 0;
   int restore_in = -1;
+  bool capture = false;  // this frame is saved as a screenshot
   double last_time = glfwGetTime();
   double last_x = 0, last_y = 0;
 
@@ -316,9 +317,9 @@ int run_demo(const DemoOptions& options) {
               add_present_pass(g, f.ldr, swap_handle);
               if (ui) ui->add_pass(g, swap_handle);
               ldr_h = g.import_buffer("screenshot", {pixels * 4});
-              add_readback_pass(g, swap_handle, ldr_h);
+              add_readback_pass(g, swap_handle, ldr_h, [&] { return capture; });
               hdr_h = g.import_buffer("screenshot hdr", {pixels * 8});
-              add_readback_pass(g, f.hdr, hdr_h);
+              add_readback_pass(g, f.hdr, hdr_h, [&] { return capture; });
             },
             [&](GpuGraph& gpu) {
               gpu.bind_import(swap_handle, window.images()[0]);
@@ -340,6 +341,9 @@ int run_demo(const DemoOptions& options) {
 
     uint32_t index = 0;
     if (!window.acquire(index)) continue;
+    // Copy the frame to the host only when it is saved.
+    capture = shot.pending ||
+              (options.frames && frame + 1 == options.frames && !options.screenshot.empty());
     graph->gpu->bind_import(swap_handle, window.images()[index]);
     if (ui) ui->set_image_index(index);
     VkCommandBuffer cmd = commands.begin();
@@ -357,8 +361,7 @@ int run_demo(const DemoOptions& options) {
     }
     ++graph_frame;
     ++frame;
-    const bool last = options.frames && frame == options.frames;
-    if (shot.pending || (last && !options.screenshot.empty())) {
+    if (capture) {
       save_screenshot(shot.path, *ldr_readback, *hdr_readback, extent.width, extent.height,
                       window.format());
       shot.pending = false;

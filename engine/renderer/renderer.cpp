@@ -130,10 +130,11 @@ CloudTextureHandles Renderer::import_textures(RenderGraph& graph, const Scene& s
 
 void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing,
                    const std::function<void(uint32_t)>& after_frame,
+                   const std::vector<std::unique_ptr<Buffer>>& staging,
                    const std::function<void(GpuGraph&)>& bind, std::string* plan_text,
                    ProfileResult* profile, uint32_t warmup) {
   GpuGraph gpu(context_, allocator_, samplers_, std::move(graph));
-  bind_textures(gpu);
+  bind_textures(gpu, staging);
   bind(gpu);
   gpu.build({.aliasing = aliasing});
   std::unique_ptr<PassTimer> timer;
@@ -151,8 +152,7 @@ void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing,
     if (timer) timer->begin_frame(cmd, f);
     gpu.record(cmd, f);
     if (timer) timer->end_frame(cmd);
-    double submit_ms = timer ? timer->host_ms() : 0;
-    if (timer) timer->submitted();
+    const double submit_ms = timer ? timer->submitted() : 0;
     commands_.submit_and_wait();
     if (timer) {
       double wall = timer->host_ms() - submit_ms;
@@ -166,13 +166,16 @@ void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing,
   if (plan_text) *plan_text = describe(gpu.graph(), gpu.plan());
 }
 
-void Renderer::bind_textures(GpuGraph& gpu) {
+void Renderer::bind_textures(GpuGraph& gpu, const std::vector<std::unique_ptr<Buffer>>& staging) {
   for (int i = 0; i < 3; ++i)
     gpu.bind_import(
         ImageHandle{static_cast<uint32_t>(gpu.graph().find_resource(noise_->images[i].name()))},
         noise_->images[i]);
   gpu.bind_import(ImageHandle{static_cast<uint32_t>(gpu.graph().find_resource("weather map"))},
                   noise_->weather);
+  // Staging buffers are imported under their own names by import_textures.
+  for (const auto& b : staging)
+    gpu.bind_import(BufferHandle{static_cast<uint32_t>(gpu.graph().find_resource(b->name()))}, *b);
 }
 
 void Renderer::textures_ready() {
@@ -190,10 +193,7 @@ std::unique_ptr<Renderer::LiveGraph> Renderer::build_live(
   live->frame = build_frame_graph(graph, pipelines_, settings, textures);
   extend(graph, live->frame);
   live->gpu = std::make_unique<GpuGraph>(context_, allocator_, samplers_, std::move(graph));
-  bind_textures(*live->gpu);
-  for (const auto& b : live->staging)
-    live->gpu->bind_import(
-        BufferHandle{static_cast<uint32_t>(live->gpu->graph().find_resource(b->name()))}, *b);
+  bind_textures(*live->gpu, live->staging);
   bind(*live->gpu);
   live->gpu->build();
   return live;
@@ -252,11 +252,8 @@ RenderResult Renderer::execute(const RenderRequest& request, const ProgressFn& p
     if (progress) progress(f + 1, request.frames);
   };
   run(
-      std::move(graph), request.frames, request.aliasing, after_frame,
+      std::move(graph), request.frames, request.aliasing, after_frame, staging,
       [&](GpuGraph& gpu) {
-        for (const auto& b : staging)
-          gpu.bind_import(BufferHandle{static_cast<uint32_t>(gpu.graph().find_resource(b->name()))},
-                          *b);
         gpu.bind_import(readback_h, readback);
         gpu.bind_import(counters_h, counters);
       },
@@ -281,11 +278,8 @@ void Renderer::save_noise(const fs::path& dir) {
     add_download_pass(graph, "download " + noise_->images[i].name(), images[i], handles.back());
   }
   run(
-      std::move(graph), 1, true, {},
+      std::move(graph), 1, true, {}, staging,
       [&](GpuGraph& gpu) {
-        for (const auto& b : staging)
-          gpu.bind_import(BufferHandle{static_cast<uint32_t>(gpu.graph().find_resource(b->name()))},
-                          *b);
         for (int i = 0; i < 3; ++i) gpu.bind_import(handles[i], *downloads[i]);
       },
       nullptr);

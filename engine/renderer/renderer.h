@@ -101,9 +101,11 @@ class Renderer {
                                       std::vector<std::unique_ptr<Buffer>>& staging);
   RenderResult execute(const RenderRequest& request, const ProgressFn& progress,
                        ProfileResult* profile, uint32_t warmup);
-  void bind_textures(GpuGraph& gpu);
+  // Binds the noise volumes, the weather map and the staging buffers import_textures made.
+  void bind_textures(GpuGraph& gpu, const std::vector<std::unique_ptr<Buffer>>& staging);
   void run(RenderGraph graph, uint32_t frames, bool aliasing,
            const std::function<void(uint32_t)>& after_frame,
+           const std::vector<std::unique_ptr<Buffer>>& staging,
            const std::function<void(class GpuGraph&)>& bind, std::string* plan_text,
            ProfileResult* profile = nullptr, uint32_t warmup = 0);
 

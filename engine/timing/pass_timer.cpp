@@ -77,8 +77,8 @@ void PassTimer::end_frame(VkCommandBuffer) {
   slot.pending = true;
 }
 
-void PassTimer::submitted() {
-  slots_[current_].timing.submit_host_ms = host_ms();
+double PassTimer::submitted() {
+  return slots_[current_].timing.submit_host_ms = host_ms();
 }
 
 std::vector<FrameTiming> PassTimer::collect() {

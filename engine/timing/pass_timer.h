@@ -51,8 +51,9 @@ class PassTimer {
   // collect() once the GPU has finished that frame.
   void begin_frame(VkCommandBuffer cmd, uint64_t frame);
   void end_frame(VkCommandBuffer cmd);
-  // Call when the frame's commands are submitted (host time axis of the trace).
-  void submitted();
+  // Call when the frame's commands are submitted (host time axis of the trace); returns that
+  // host time in milliseconds.
+  double submitted();
 
   // Timings of every finished frame not collected before; never waits for the GPU.
   std::vector<FrameTiming> collect();
