@@ -58,6 +58,8 @@ add_library(nimbus_engine STATIC
   engine/graph/render_graph.cpp
   engine/graph/plan.cpp
   engine/graph/gpu_graph.cpp
+  engine/graph/shader_reflection.cpp
+  engine/graph/shader_check.cpp
   engine/io/atomic_file.cpp
   engine/io/image_writer.cpp
   engine/io/scene.cpp

@@ -1,15 +1,19 @@
 # Build-time SPIR-V: every compute shader is compiled with glslc (Vulkan 1.3, warnings as errors),
-# checked with spirv-val, and embedded in a static library as uint32 words, so the executable
-# never looks for .spv files at run time. glslc writes a depfile, so editing a shared .glsl
-# include rebuilds exactly the shaders that include it.
+# checked with spirv-val, reflected with spirv-cross (JSON: descriptor sets, bindings and types,
+# push-constant block), and embedded with its reflection in a static library, so the executable
+# never looks for .spv files at run time and the render graph can check each pass's declarations
+# against its shader without a GPU. glslc writes a depfile, so editing a shared .glsl include
+# rebuilds exactly the shaders that include it.
 
 find_program(NIMBUS_GLSLC glslc REQUIRED)
 find_program(NIMBUS_SPIRV_VAL spirv-val REQUIRED)
+find_program(NIMBUS_SPIRV_CROSS spirv-cross REQUIRED)
 
 # nimbus_add_shader_library(<target> NAMESPACE <c++ namespace> SOURCES <.comp...>
 #                           [INCLUDE_DIRS <dir...>])
-# Creates <target>, a static library with `std::span<const uint32_t> <namespace>::spirv(name)`,
-# where name is the shader's file name without extension.
+# Creates <target>, a static library with `std::span<const uint32_t> <namespace>::spirv(name)`
+# and `std::string_view <namespace>::reflection(name)` (spirv-cross --reflect JSON), where name
+# is the shader's file name without extension.
 function(nimbus_add_shader_library target)
   cmake_parse_arguments(ARG "" "NAMESPACE" "SOURCES;INCLUDE_DIRS" ${ARGN})
   set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/${target})
@@ -28,18 +32,24 @@ function(nimbus_add_shader_library target)
     get_filename_component(name ${src} NAME_WE)
     set(spv ${out_dir}/${name}.spv)
     set(words ${out_dir}/${name}.spv.inc)
+    set(reflection ${out_dir}/${name}.json)
     add_custom_command(
-      OUTPUT ${spv} ${words}
+      OUTPUT ${spv} ${words} ${reflection} ${reflection}.inc
       COMMAND ${NIMBUS_GLSLC} ${flags} -MD -MF ${spv}.d -MT ${spv} -o ${spv} ${abs}
       COMMAND ${NIMBUS_SPIRV_VAL} --target-env vulkan1.3 ${spv}
       COMMAND ${NIMBUS_GLSLC} ${flags} -mfmt=num -o ${words} ${abs}
-      DEPENDS ${abs}
+      COMMAND ${NIMBUS_SPIRV_CROSS} ${spv} --reflect --output ${reflection}
+      COMMAND ${CMAKE_COMMAND} -DIN=${reflection} -DOUT=${reflection}.inc
+              -P ${PROJECT_SOURCE_DIR}/cmake/wrap_raw_string.cmake
+      DEPENDS ${abs} ${PROJECT_SOURCE_DIR}/cmake/wrap_raw_string.cmake
       DEPFILE ${spv}.d
       COMMENT "SPIR-V ${name}"
       VERBATIM)
-    list(APPEND generated ${spv} ${words})
+    list(APPEND generated ${spv} ${words} ${reflection} ${reflection}.inc)
     string(APPEND array_defs "const uint32_t k_${name}[] = {\n#include \"${name}.spv.inc\"\n};\n")
-    string(APPEND table_entries "    {\"${name}\", std::span<const uint32_t>(k_${name})},\n")
+    string(APPEND array_defs "const char k_${name}_reflection[] =\n#include \"${name}.json.inc\"\n;\n")
+    string(APPEND table_entries
+           "    {\"${name}\", std::span<const uint32_t>(k_${name}), k_${name}_reflection},\n")
   endforeach()
 
   set(NIMBUS_SHADER_NAMESPACE ${ARG_NAMESPACE})

@@ -8,6 +8,8 @@ packages=(
   g++ cmake ninja-build pkg-config
   # Vulkan: loader + headers, the lavapipe CPU driver, validation layers, shader compiler and validator
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslc spirv-tools
+  # SPIR-V reflection at build time: the render graph checks passes against their shaders
+  spirv-cross
   # libraries named by the design card, plus the helpers that save hand-written code
   libglm-dev libglfw3-dev libimgui-dev libopenexr-dev libstb-dev zlib1g-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev

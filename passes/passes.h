@@ -1,13 +1,14 @@
 // The passes a Nimbus frame is made of. Each add_*_pass function lives in its own file: it
-// declares what the pass reads and writes and records its dispatch; the graph does the rest
-// (barriers, layouts, memory, culling).
+// declares what the pass reads and writes (once: for a compute pass that list, in order, is also
+// its shader's bindings 0, 1, 2, ...), names the shader and push-constant struct, and records its
+// dispatch; the graph does the rest (pipelines, descriptors, barriers, layouts, memory, culling).
+// Assembling passes needs no GPU.
 #pragma once
 
 #include <functional>
 
 #include "graph/render_graph.h"
 #include "shared/gpu_params.h"
-#include "vk/compute_pipeline.h"
 
 namespace nimbus {
 
@@ -20,8 +21,7 @@ struct CloudTextureHandles {
 };
 
 // Bakes the three noise textures and their mip chains (run once, on the first frame).
-void add_noise_bake_passes(RenderGraph& graph, PipelineCache& pipelines,
-                           const CloudTextureHandles& textures);
+void add_noise_bake_passes(RenderGraph& graph, const CloudTextureHandles& textures);
 
 // Copies buffers (each holding every mip level, level 0 first) into images: loaded noise files
 // and weather-map images (run once).
@@ -33,8 +33,7 @@ void add_download_pass(RenderGraph& graph, const std::string& name, ImageHandle 
                        BufferHandle buffer);
 
 // Generates the weather map from tiling noise (run once).
-void add_weather_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle weather,
-                      const gpu::WeatherParams& params);
+void add_weather_pass(RenderGraph& graph, ImageHandle weather, const gpu::WeatherParams& params);
 
 // Computes a frame's parameters, given the previous frame's as they were uploaded (null on the
 // first frame): reprojection needs last frame's camera as it was, not as recomputed.
@@ -45,7 +44,7 @@ using FrameParamsSource =
 BufferHandle add_frame_params_pass(RenderGraph& graph, FrameParamsSource params);
 
 // Sky, sun disc, ground and cirrus into a new HDR image.
-ImageHandle add_sky_pass(RenderGraph& graph, PipelineCache& pipelines, BufferHandle frame_params,
+ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
                          const CloudTextureHandles& textures, uint32_t width, uint32_t height);
 
 struct CloudTraceOutputs {
@@ -56,37 +55,32 @@ struct CloudTraceOutputs {
 
 // The cloud march at width x height, or (quarter_resolution) one pixel of every 2x2 block into
 // half-width, half-height images; adds its work to `counters` (see add_clear_counters_pass).
-CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, PipelineCache& pipelines,
-                                       BufferHandle frame_params,
+CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle frame_params,
                                        const CloudTextureHandles& textures, BufferHandle counters,
                                        uint32_t width, uint32_t height, bool quarter_resolution);
 
 // Full-resolution clouds from the quarter-resolution trace and last frame's result, which it
 // keeps as a history image and returns.
-ImageHandle add_reprojection_pass(RenderGraph& graph, PipelineCache& pipelines,
-                                  BufferHandle frame_params, const CloudTraceOutputs& trace,
-                                  uint32_t width, uint32_t height);
+ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_params,
+                                  const CloudTraceOutputs& trace, uint32_t width, uint32_t height);
 
 // Crepuscular rays from the full-resolution clouds, at half resolution.
-ImageHandle add_god_rays_pass(RenderGraph& graph, PipelineCache& pipelines,
-                              BufferHandle frame_params, ImageHandle clouds);
+ImageHandle add_god_rays_pass(RenderGraph& graph, BufferHandle frame_params, ImageHandle clouds);
 
 void add_clear_counters_pass(RenderGraph& graph, BufferHandle counters);
 
 // Full-resolution clouds over sky plus god rays, or a debug view, into a new HDR image.
-ImageHandle add_composite_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle sky,
-                               ImageHandle clouds, ImageHandle god_rays, ImageHandle cloud_debug,
+ImageHandle add_composite_pass(RenderGraph& graph, ImageHandle sky, ImageHandle clouds,
+                               ImageHandle god_rays, ImageHandle cloud_debug,
                                const CloudTextureHandles& textures, uint32_t debug_view,
                                glm::vec3 god_ray_color);
 
 // Running mean over frames of `current` into a history image, which it returns; with
 // `running_mean` false (a moving camera) each frame replaces the last.
-ImageHandle add_accumulate_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle current,
-                                bool running_mean);
+ImageHandle add_accumulate_pass(RenderGraph& graph, ImageHandle current, bool running_mean);
 
 // Exposure + Hable filmic + sRGB of `hdr` into a new RGBA8 image; `raw` skips the curve.
-ImageHandle add_tonemap_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle hdr,
-                             float exposure, bool raw);
+ImageHandle add_tonemap_pass(RenderGraph& graph, ImageHandle hdr, float exposure, bool raw);
 
 // Blits the finished frame (tonemapped RGBA8) into the swapchain image for presentation.
 void add_present_pass(RenderGraph& graph, ImageHandle frame, ImageHandle swapchain_image);

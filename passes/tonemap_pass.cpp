@@ -3,22 +3,22 @@
 
 namespace nimbus {
 
-ImageHandle add_tonemap_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle hdr,
-                             float exposure, bool raw) {
+ImageHandle add_tonemap_pass(RenderGraph& graph, ImageHandle hdr, float exposure, bool raw) {
   const ImageDesc hdr_desc = graph.resource(hdr.index).image;
   ImageHandle ldr = graph.create_image(
       "ldr",
       {.width = hdr_desc.width, .height = hdr_desc.height, .format = VK_FORMAT_R8G8B8A8_UNORM});
-  const ComputePipeline& pipeline = pipelines.get(
-      "tonemap",
-      {{BindingType::SampledImage, BindingType::StorageImage}, sizeof(gpu::TonemapParams)});
-  graph.add_pass("tonemap").sampled_read(hdr).storage_write(ldr).execute([=, &pipeline](
-                                                                             PassContext& ctx) {
-    gpu::TonemapParams p{exposure, 11.2f, hdr_desc.width, hdr_desc.height, raw ? 1u : 0u, 0, 0, 0};
-    ctx.dispatch(pipeline, {Bind::sampled(hdr), Bind::storage(ldr)}, p,
-                 PassContext::groups(hdr_desc.width, NIMBUS_TILE),
-                 PassContext::groups(hdr_desc.height, NIMBUS_TILE));
-  });
+  graph.add_pass("tonemap")
+      .shader("tonemap")
+      .push<gpu::TonemapParams>()
+      .sampled_read(hdr)
+      .storage_write(ldr)
+      .execute([=](PassContext& ctx) {
+        gpu::TonemapParams p{exposure, 11.2f, hdr_desc.width, hdr_desc.height, raw ? 1u : 0u, 0,
+                             0,        0};
+        ctx.dispatch(p, PassContext::groups(hdr_desc.width, NIMBUS_TILE),
+                     PassContext::groups(hdr_desc.height, NIMBUS_TILE));
+      });
   return ldr;
 }
 

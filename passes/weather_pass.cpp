@@ -3,16 +3,14 @@
 
 namespace nimbus {
 
-void add_weather_pass(RenderGraph& graph, PipelineCache& pipelines, ImageHandle weather,
-                      const gpu::WeatherParams& params) {
-  const ComputePipeline& pipeline =
-      pipelines.get("weather", {{BindingType::StorageImage}, sizeof(gpu::WeatherParams)});
+void add_weather_pass(RenderGraph& graph, ImageHandle weather, const gpu::WeatherParams& params) {
   graph.add_pass("weather map")
+      .shader("weather")
+      .push<gpu::WeatherParams>()
       .storage_write(weather)
       .run_once()
-      .execute([=, &pipeline](PassContext& ctx) {
-        ctx.dispatch(pipeline, {Bind::storage(weather)}, params,
-                     PassContext::groups(params.size, NIMBUS_TILE),
+      .execute([=](PassContext& ctx) {
+        ctx.dispatch(params, PassContext::groups(params.size, NIMBUS_TILE),
                      PassContext::groups(params.size, NIMBUS_TILE));
       });
 }

@@ -25,6 +25,7 @@ function(nimbus_test name)
 endfunction()
 
 nimbus_test(graph_plan_test graph_plan_test.cpp)
+nimbus_test(shader_bindings_test shader_bindings_test.cpp)
 nimbus_test(gpu_graph_test GPU gpu_graph_test.cpp)
 nimbus_test(scene_test scene_test.cpp)
 nimbus_test(cloud_math_test cloud_math_test.cpp)

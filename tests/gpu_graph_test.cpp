@@ -24,7 +24,7 @@ struct TestRig {
   const Context& context = validated_context();
   Allocator allocator{context};
   Samplers samplers{context};
-  PipelineCache pipelines{context, &nimbus::test_shaders::spirv};
+  PipelineCache pipelines{context, &nimbus::test_shaders::spirv, &nimbus::test_shaders::reflection};
   CommandRunner commands{context};
 };
 
@@ -44,58 +44,48 @@ struct SumGraph {
   BufferHandle readback;
   RenderGraph graph;
 
-  explicit SumGraph(PipelineCache& pipelines) {
+  SumGraph() {
     a = graph.create_image("a", rgba32f());
     b = graph.create_image("b", rgba32f());
     c = graph.create_image("c", rgba32f());
     d = graph.create_image("d", rgba32f());
     history = graph.create_history_image("sum", rgba32f());
     readback = graph.import_buffer("readback", {VkDeviceSize(W) * H * 16});
-    const auto& fill =
-        pipelines.get("test_fill", {{BindingType::StorageImage}, sizeof(gpu::TestParams)});
-    const auto& add = pipelines.get(
-        "test_add_sampled",
-        {{BindingType::SampledImage, BindingType::StorageImage}, sizeof(gpu::TestParams)});
-    const auto& combine = pipelines.get(
-        "test_combine",
-        {{BindingType::StorageImage, BindingType::SampledImage, BindingType::StorageImage},
-         sizeof(gpu::TestParams)});
-    const auto& sum = pipelines.get(
-        "test_history_sum",
-        {{BindingType::SampledImage, BindingType::StorageImage, BindingType::StorageImage},
-         sizeof(gpu::TestParams)});
     const uint32_t gx = PassContext::groups(W, NIMBUS_TILE),
                    gy = PassContext::groups(H, NIMBUS_TILE);
-    ImageHandle a_ = a, b_ = b, c_ = c, d_ = d, h_ = history;
-    graph.add_pass("fill a").storage_write(a).execute([=, &fill](PassContext& ctx) {
-      ctx.dispatch(fill, {Bind::storage(a_)}, params(float(ctx.frame() + 1)), gx, gy);
-    });
+    graph.add_pass("fill a")
+        .shader("test_fill")
+        .push<gpu::TestParams>()
+        .storage_write(a)
+        .execute([=](PassContext& ctx) { ctx.dispatch(params(float(ctx.frame() + 1)), gx, gy); });
     graph.add_pass("b = a + 10")
-        .sampled_read(a)
+        .shader("test_add_sampled")
+        .push<gpu::TestParams>()
+        .sampled_read(a, SamplerKind::NearestClamp)
         .storage_write(b)
-        .execute([=, &add](PassContext& ctx) {
-          ctx.dispatch(add, {Bind::sampled(a_, SamplerKind::NearestClamp), Bind::storage(b_)},
-                       params(10), gx, gy);
+        .execute([=](PassContext& ctx) { ctx.dispatch(params(10), gx, gy); });
+    graph.add_pass("fill c")
+        .shader("test_fill")
+        .push<gpu::TestParams>()
+        .storage_write(c)
+        .execute([=](PassContext& ctx) {
+          ctx.dispatch(params(100.0f * float(ctx.frame() + 1)), gx, gy);
         });
-    graph.add_pass("fill c").storage_write(c).execute([=, &fill](PassContext& ctx) {
-      ctx.dispatch(fill, {Bind::storage(c_)}, params(100.0f * float(ctx.frame() + 1)), gx, gy);
-    });
     graph.add_pass("d = b + c")
+        .shader("test_combine")
+        .push<gpu::TestParams>()
         .storage_read(b)
         .sampled_read(c)
         .storage_write(d)
-        .execute([=, &combine](PassContext& ctx) {
-          ctx.dispatch(combine, {Bind::storage(b_), Bind::sampled(c_), Bind::storage(d_)},
-                       params(0), gx, gy);
-        });
+        .execute([=](PassContext& ctx) { ctx.dispatch(params(0), gx, gy); });
     graph.add_pass("sum += d")
+        .shader("test_history_sum")
+        .push<gpu::TestParams>()
         .history_read(history)
         .storage_read(d)
         .storage_write(history)
-        .execute([=, &sum](PassContext& ctx) {
-          ctx.dispatch(sum, {Bind::history(h_), Bind::storage(d_), Bind::storage(h_)}, params(0),
-                       gx, gy);
-        });
+        .execute([=](PassContext& ctx) { ctx.dispatch(params(0), gx, gy); });
+    ImageHandle h_ = history;
     graph.add_pass("readback")
         .transfer_src(history)
         .transfer_dst(readback)
@@ -113,11 +103,11 @@ struct SumGraph {
 
 std::vector<float> run_sum_graph(TestRig& rig, uint32_t frames, bool aliasing,
                                  Plan* plan_out = nullptr) {
-  SumGraph sum(rig.pipelines);
+  SumGraph sum;
   Buffer readback(rig.context, rig.allocator, VkDeviceSize(W) * H * 16,
                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostReadback, "readback");
   BufferHandle readback_handle = sum.readback;
-  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, std::move(sum.graph));
+  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, rig.pipelines, std::move(sum.graph));
   gpu.bind_import(readback_handle, readback);
   gpu.build({.aliasing = aliasing});
   for (uint32_t f = 0; f < frames; ++f) {
@@ -171,19 +161,66 @@ TEST(GpuGraph, PassUsingAnUndeclaredResourceIsRejected) {
   RenderGraph graph;
   ImageHandle a = graph.create_image("a", rgba32f());
   ImageHandle b = graph.create_image("b", rgba32f());
-  const auto& fill =
-      rig.pipelines.get("test_fill", {{BindingType::StorageImage}, sizeof(gpu::TestParams)});
   graph.add_pass("writes a").storage_write(a);
   graph.add_pass("sneaky").storage_write(b).execute([&](PassContext& ctx) {
-    ctx.dispatch(fill, {Bind::storage(a)}, params(1), 1, 1);  // a is not declared here
+    ctx.image(a);  // a is not declared here
   });
   graph.mark_output(a);
   graph.mark_output(b);
-  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, std::move(graph));
+  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, rig.pipelines, std::move(graph));
   gpu.build();
   VkCommandBuffer cmd = rig.commands.begin();
   EXPECT_THROW(gpu.record(cmd, 0), std::logic_error);
   rig.commands.submit_and_wait();
+}
+
+// A dispatch pushes exactly the struct its pass declared, and only a pass that names a shader
+// dispatches.
+TEST(GpuGraph, DispatchesThatDisagreeWithTheirPassAreRejected) {
+  ValidationGuard guard;
+  TestRig rig;
+  struct Short {
+    float value;
+  };
+  for (bool name_shader : {true, false}) {
+    RenderGraph graph;
+    ImageHandle a = graph.create_image("a", rgba32f());
+    PassBuilder pass = graph.add_pass("fill a");
+    if (name_shader) pass.shader("test_fill").push<gpu::TestParams>();
+    pass.storage_write(a).execute([&](PassContext& ctx) { ctx.dispatch(Short{1}, 1, 1); });
+    graph.mark_output(a);
+    GpuGraph gpu(rig.context, rig.allocator, rig.samplers, rig.pipelines, std::move(graph));
+    gpu.build();
+    VkCommandBuffer cmd = rig.commands.begin();
+    try {
+      gpu.record(cmd, 0);
+      ADD_FAILURE() << "recorded a dispatch its pass does not allow";
+    } catch (const std::logic_error& e) {
+      EXPECT_NE(std::string(e.what()).find(name_shader ? "pushes 4 bytes" : "names no shader"),
+                std::string::npos)
+          << e.what();
+    }
+    rig.commands.submit_and_wait();
+  }
+}
+
+// build() checks every pass against its shader's reflection before it creates a pipeline.
+TEST(GpuGraph, BuildRejectsAPassWhoseShaderDisagrees) {
+  ValidationGuard guard;
+  TestRig rig;
+  RenderGraph graph;
+  ImageHandle a = graph.create_image("a", rgba32f());
+  ImageHandle b = graph.create_image("b", rgba32f());
+  graph.add_pass("fill a").storage_write(a);
+  // test_copy_storage reads binding 0 and writes binding 1; this pass swaps them.
+  graph.add_pass("copy backwards")
+      .shader("test_copy_storage")
+      .push<gpu::TestParams>()
+      .storage_write(b)
+      .storage_read(a);
+  graph.mark_output(b);
+  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, rig.pipelines, std::move(graph));
+  EXPECT_THROW(gpu.build(), GraphError);
 }
 
 // The guard above is only worth something if the layer catches what a missing graph barrier
@@ -193,18 +230,19 @@ void run_copy_graph(TestRig& rig, bool strip_barrier) {
   RenderGraph graph;
   ImageHandle a = graph.create_image("a", rgba32f());
   ImageHandle b = graph.create_image("b", rgba32f());
-  const auto& fill =
-      rig.pipelines.get("test_fill", {{BindingType::StorageImage}, sizeof(gpu::TestParams)});
-  const auto& copy = rig.pipelines.get(
-      "test_copy_storage",
-      {{BindingType::StorageImage, BindingType::StorageImage}, sizeof(gpu::TestParams)});
-  graph.add_pass("fill a").storage_write(a).execute(
-      [&](PassContext& ctx) { ctx.dispatch(fill, {Bind::storage(a)}, params(1), 5, 3); });
-  graph.add_pass("copy a to b").storage_read(a).storage_write(b).execute([&](PassContext& ctx) {
-    ctx.dispatch(copy, {Bind::storage(a), Bind::storage(b)}, params(0), 5, 3);
-  });
+  graph.add_pass("fill a")
+      .shader("test_fill")
+      .push<gpu::TestParams>()
+      .storage_write(a)
+      .execute([&](PassContext& ctx) { ctx.dispatch(params(1), 5, 3); });
+  graph.add_pass("copy a to b")
+      .shader("test_copy_storage")
+      .push<gpu::TestParams>()
+      .storage_read(a)
+      .storage_write(b)
+      .execute([&](PassContext& ctx) { ctx.dispatch(params(0), 5, 3); });
   graph.mark_output(b);
-  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, std::move(graph));
+  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, rig.pipelines, std::move(graph));
   gpu.build();
   if (strip_barrier) {
     std::vector<Barrier>& barriers = gpu.plan_for_testing().frames[0].steps[1].barriers;

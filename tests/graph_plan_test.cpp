@@ -9,6 +9,7 @@ namespace {
 
 constexpr VkPipelineStageFlags2 COMPUTE = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 constexpr VkPipelineStageFlags2 TRANSFER = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+constexpr VkAccessFlags2 STORAGE_READ = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
 constexpr VkAccessFlags2 STORAGE_WRITE = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
 constexpr VkAccessFlags2 SAMPLED_READ = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
 constexpr VkImageLayout UNDEFINED = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -365,6 +366,136 @@ TEST(GraphPlan, DescribeListsPassesBarriersAndMemory) {
   EXPECT_NE(text.find("peak transient memory: 0.03 MiB with aliasing, 0.05 MiB without"),
             std::string::npos)
       << text;
+}
+
+// ---- one resource list: bindings and descriptors come from the declarations ------------------
+
+TEST(GraphPlan, ShaderVisibleDeclarationsTakeBindingsInDeclarationOrder) {
+  RenderGraph g;
+  BufferHandle params = g.create_buffer("params", {256});
+  BufferHandle counters = g.create_buffer("counters", {16});
+  ImageHandle a = g.create_image("a", small());
+  ImageHandle out = g.create_image("out", small());
+  g.add_pass("write a").storage_write(a);
+  g.add_pass("clear").transfer_dst(counters);
+  g.add_pass("use")
+      .shader("use")
+      .push_bytes(12)
+      .uniform_read(params)
+      .transfer_src(a)  // not shader-visible: takes no binding
+      .storage_read_write(counters)
+      .storage_write(out);
+  g.add_pass("upload").transfer_dst(params);
+  const PassDecl& use = g.passes()[2];
+  EXPECT_EQ(use.shader, "use");
+  EXPECT_EQ(use.push_bytes, 12u);
+  ASSERT_EQ(use.accesses.size(), 4u);
+  EXPECT_EQ(use.binding_count, 3u);
+  EXPECT_EQ(use.accesses[0].binding, 0u);
+  EXPECT_EQ(use.accesses[1].descriptor, std::nullopt);
+  EXPECT_EQ(use.accesses[2].binding, 1u);
+  EXPECT_EQ(use.accesses[3].binding, 2u);
+  EXPECT_EQ(use.descriptor_layout(), (std::vector<DescriptorType>{DescriptorType::UniformBuffer,
+                                                                  DescriptorType::StorageBuffer,
+                                                                  DescriptorType::StorageImage}));
+  EXPECT_EQ(g.passes()[1].binding_count, 0u);  // transfer-only passes have no descriptors
+  EXPECT_THROW(g.add_pass("two shaders").shader("a").shader("b"), GraphError);
+}
+
+TEST(GraphPlan, SamplerAndMipLevelRideOnTheDeclaration) {
+  RenderGraph g;
+  ImageDesc desc = small();
+  desc.mip_levels = 3;
+  ImageHandle a = g.create_image("a", desc);
+  ImageHandle h = g.create_history_image("h", small());
+  g.add_pass("p")
+      .sampled_read(a, SamplerKind::NearestClamp)
+      .history_read(h, Access::SampledRead, SamplerKind::LinearRepeat)
+      .storage_write(h);
+  g.add_pass("q").storage_write(a, Mip{2});
+  const auto& p = g.passes()[0].accesses;
+  EXPECT_EQ(p[0].sampler, SamplerKind::NearestClamp);
+  EXPECT_EQ(p[1].slot, HistorySlot::Previous);
+  EXPECT_EQ(p[1].sampler, SamplerKind::LinearRepeat);
+  EXPECT_EQ(p[2].mip, std::nullopt);
+  EXPECT_EQ(g.passes()[1].accesses[0].mip, 2u);
+  EXPECT_THROW(g.add_pass("too deep").storage_write(a, Mip{3}), GraphError);
+}
+
+// A mip-chain step declares one image twice, at two levels: two bindings, but the barriers are
+// exactly those of one read-write of the whole image (the graph synchronises whole images).
+TEST(GraphPlan, TwoMipLevelsOfOneImagePlanAsOneReadWrite) {
+  auto chain = [](bool two_declarations) {
+    RenderGraph g;
+    ImageDesc desc = small(VK_FORMAT_R8G8B8A8_UNORM);
+    desc.mip_levels = 3;
+    ImageHandle noise = g.import_image("noise", desc);
+    g.add_pass("bake").storage_write(noise, Mip{0}).run_once();
+    for (uint32_t level = 1; level < 3; ++level) {
+      PassBuilder p = g.add_pass("mip " + std::to_string(level));
+      if (two_declarations)
+        p.storage_read(noise, Mip{level - 1}).storage_write(noise, Mip{level});
+      else
+        p.storage_read_write(noise);
+      p.run_once();
+    }
+    g.mark_output(noise, Access::SampledRead);
+    return std::pair(std::move(g), noise);
+  };
+  auto [two, noise] = chain(true);
+  auto [one, unused] = chain(false);
+  EXPECT_EQ(two.passes()[1].binding_count, 2u);
+  EXPECT_EQ(two.passes()[1].accesses[0].mip, 0u);
+  EXPECT_EQ(two.passes()[1].accesses[1].mip, 1u);
+  Plan plan = compile(two);
+  EXPECT_EQ(plan.frames, compile(one).frames);
+  EXPECT_EQ(step_of(plan, 0, two, "mip 2").barriers,
+            (std::vector<Barrier>{image_barrier(noise.index, COMPUTE, STORAGE_READ | STORAGE_WRITE,
+                                                COMPUTE, STORAGE_READ | STORAGE_WRITE, GENERAL,
+                                                GENERAL)}));
+  EXPECT_NE(describe(two, plan).find("pass 'mip 1'\n    barrier 'noise': COMPUTE/STORAGE_WRITE -> "
+                                     "COMPUTE/STORAGE_READ|STORAGE_WRITE, GENERAL -> GENERAL"),
+            std::string::npos);
+}
+
+TEST(GraphPlan, OnlyStorageDeclarationsOfDistinctMipLevelsMayRepeatAResource) {
+  RenderGraph g;
+  ImageDesc desc = small();
+  desc.mip_levels = 2;
+  ImageHandle a = g.create_image("a", desc);
+  EXPECT_THROW(g.add_pass("same level").storage_read(a, Mip{0}).storage_write(a, Mip{0}),
+               GraphError);
+  EXPECT_THROW(g.add_pass("whole image").storage_read(a).storage_write(a, Mip{1}), GraphError);
+  EXPECT_THROW(g.add_pass("sampled").sampled_read(a).storage_write(a, Mip{1}), GraphError);
+  EXPECT_NO_THROW(g.add_pass("chain").storage_read(a, Mip{0}).storage_write(a, Mip{1}));
+}
+
+TEST(GraphPlan, AccessTableGivesEachAccessItsDescriptor) {
+  using D = DescriptorType;
+  struct Row {
+    Access access;
+    std::optional<D> image, buffer;
+  };
+  const Row rows[] = {
+      {Access::StorageRead, D::StorageImage, D::StorageBuffer},
+      {Access::StorageWrite, D::StorageImage, D::StorageBuffer},
+      {Access::StorageReadWrite, D::StorageImage, D::StorageBuffer},
+      {Access::SampledRead, D::SampledImage, std::nullopt},
+      {Access::UniformRead, std::nullopt, D::UniformBuffer},
+      {Access::TransferSrc, std::nullopt, std::nullopt},
+      {Access::TransferDst, std::nullopt, std::nullopt},
+      {Access::HostRead, std::nullopt, std::nullopt},
+      {Access::HostWrite, std::nullopt, std::nullopt},
+      {Access::Present, std::nullopt, std::nullopt},
+      {Access::ColorAttachment, std::nullopt, std::nullopt},
+  };
+  ASSERT_EQ(std::size(rows), static_cast<size_t>(Access::Count));
+  for (const Row& r : rows) {
+    SCOPED_TRACE(std::string(access_info(r.access).name));
+    EXPECT_EQ(access_info(r.access).kind, r.access);
+    EXPECT_EQ(descriptor_for(r.access, true), r.image);
+    EXPECT_EQ(descriptor_for(r.access, false), r.buffer);
+  }
 }
 
 }  // namespace

@@ -9,44 +9,75 @@ namespace {
 constexpr VkPipelineStageFlags2 k_compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 constexpr VkPipelineStageFlags2 k_transfer = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
 
-// Rows in the order of enum Access.
 constexpr VkImageUsageFlags k_storage_image = VK_IMAGE_USAGE_STORAGE_BIT;
 constexpr VkBufferUsageFlags k_storage_buffer = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
-// Rows in the order of enum Access.
-constexpr std::array<AccessInfo, 11> k_table = {{
-    // name, stage, access, layout, reads, writes, image_ok, buffer_ok, image usage, buffer usage
-    {"storage-read", k_compute, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, true,
-     false, true, true, k_storage_image, k_storage_buffer},
-    {"storage-write", k_compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL,
-     false, true, true, true, k_storage_image, k_storage_buffer},
-    {"storage-read-write", k_compute,
+constexpr std::optional<DescriptorType> k_none = std::nullopt;
+constexpr std::optional<DescriptorType> k_storage_img = DescriptorType::StorageImage;
+constexpr std::optional<DescriptorType> k_storage_buf = DescriptorType::StorageBuffer;
+
+// Rows in the order of enum Access (checked below).
+constexpr std::array<AccessInfo, static_cast<size_t>(Access::Count)> k_table = {{
+    // kind, name, stage, access, layout, reads, writes, image_ok, buffer_ok, image usage,
+    // buffer usage, image descriptor, buffer descriptor
+    {Access::StorageRead, "storage-read", k_compute, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
+     VK_IMAGE_LAYOUT_GENERAL, true, false, true, true, k_storage_image, k_storage_buffer,
+     k_storage_img, k_storage_buf},
+    {Access::StorageWrite, "storage-write", k_compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+     VK_IMAGE_LAYOUT_GENERAL, false, true, true, true, k_storage_image, k_storage_buffer,
+     k_storage_img, k_storage_buf},
+    {Access::StorageReadWrite, "storage-read-write", k_compute,
      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-     VK_IMAGE_LAYOUT_GENERAL, true, true, true, true, k_storage_image, k_storage_buffer},
-    {"sampled-read", k_compute, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+     VK_IMAGE_LAYOUT_GENERAL, true, true, true, true, k_storage_image, k_storage_buffer,
+     k_storage_img, k_storage_buf},
+    {Access::SampledRead, "sampled-read", k_compute, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, true, false, true, false, VK_IMAGE_USAGE_SAMPLED_BIT,
-     0},
-    {"uniform-read", k_compute, VK_ACCESS_2_UNIFORM_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED, true,
-     false, false, true, 0, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT},
-    {"transfer-src", k_transfer, VK_ACCESS_2_TRANSFER_READ_BIT,
+     0, DescriptorType::SampledImage, k_none},
+    {Access::UniformRead, "uniform-read", k_compute, VK_ACCESS_2_UNIFORM_READ_BIT,
+     VK_IMAGE_LAYOUT_UNDEFINED, true, false, false, true, 0, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+     k_none, DescriptorType::UniformBuffer},
+    {Access::TransferSrc, "transfer-src", k_transfer, VK_ACCESS_2_TRANSFER_READ_BIT,
      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, true, false, true, true, VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-     VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
-    {"transfer-dst", k_transfer, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+     VK_BUFFER_USAGE_TRANSFER_SRC_BIT, k_none, k_none},
+    {Access::TransferDst, "transfer-dst", k_transfer, VK_ACCESS_2_TRANSFER_WRITE_BIT,
      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, false, true, true, true, VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-     VK_BUFFER_USAGE_TRANSFER_DST_BIT},
-    {"host-read", VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
-     VK_IMAGE_LAYOUT_UNDEFINED, true, false, false, true, 0, 0},
-    {"host-write", VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
-     VK_IMAGE_LAYOUT_UNDEFINED, false, true, false, true, 0, 0},
+     VK_BUFFER_USAGE_TRANSFER_DST_BIT, k_none, k_none},
+    {Access::HostRead, "host-read", VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT,
+     VK_IMAGE_LAYOUT_UNDEFINED, true, false, false, true, 0, 0, k_none, k_none},
+    {Access::HostWrite, "host-write", VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
+     VK_IMAGE_LAYOUT_UNDEFINED, false, true, false, true, 0, 0, k_none, k_none},
     // Presentation is ordered by semaphores signalled and waited at ALL_COMMANDS: the stage here
     // makes the barriers around it chain with those waits.
-    {"present", VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
-     VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, true, false, true, false, 0, 0},
-    {"color-attachment", VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+    {Access::Present, "present", VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
+     VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, true, false, true, false, 0, 0, k_none, k_none},
+    {Access::ColorAttachment, "color-attachment", VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, true, true, true, false,
-     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0},
+     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0, k_none, k_none},
 }};
+
+// Every enumerator has its row, at its own index: a new Access without a row, or rows out of
+// order, fail to compile. (Brace initialisation leaves a missing last row value-initialised,
+// with kind StorageRead, which the order check also catches.)
+constexpr bool rows_in_enum_order() {
+  for (size_t i = 0; i < k_table.size(); ++i)
+    if (k_table[i].kind != static_cast<Access>(i) || k_table[i].name.empty()) return false;
+  return true;
+}
+static_assert(rows_in_enum_order(), "k_table needs one row per Access, in enum order");
+
+// A shader-visible access has a descriptor for each kind of resource it allows, and only those.
+constexpr bool descriptors_match_resource_kinds() {
+  for (const AccessInfo& row : k_table) {
+    if (row.image_descriptor && !row.image_ok) return false;
+    if (row.buffer_descriptor && !row.buffer_ok) return false;
+    if (row.stage == k_compute && row.image_ok != row.image_descriptor.has_value()) return false;
+    if (row.stage == k_compute && row.buffer_ok != row.buffer_descriptor.has_value()) return false;
+  }
+  return true;
+}
+static_assert(descriptors_match_resource_kinds(),
+              "compute accesses need a descriptor per resource kind, others none");
 
 template <typename Flags, size_t N>
 std::string join(Flags flags, const std::array<std::pair<Flags, const char*>, N>& names) {
@@ -66,7 +97,12 @@ std::string join(Flags flags, const std::array<std::pair<Flags, const char*>, N>
 }  // namespace
 
 const AccessInfo& access_info(Access access) {
-  return k_table[static_cast<size_t>(access)];
+  return k_table.at(static_cast<size_t>(access));
+}
+
+std::optional<DescriptorType> descriptor_for(Access access, bool is_image) {
+  const AccessInfo& info = access_info(access);
+  return is_image ? info.image_descriptor : info.buffer_descriptor;
 }
 
 std::string stage_names(VkPipelineStageFlags2 stages) {

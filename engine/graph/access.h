@@ -1,11 +1,15 @@
 // The one table of the render graph: how each kind of access a pass declares maps to a pipeline
-// stage, an access mask and an image layout (synchronization2 values). Every barrier the graph
-// plans is derived from these rows; nothing else in Nimbus spells out a stage or access mask.
+// stage, an access mask and an image layout (synchronization2 values), and to the descriptor a
+// shader sees it through. Every barrier the graph plans and every descriptor it writes is derived
+// from these rows; nothing else in Nimbus spells out a stage, access mask or descriptor type.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
+#include <optional>
 #include <string_view>
+
+#include "vk/descriptor_type.h"
 
 namespace nimbus {
 
@@ -21,9 +25,11 @@ enum class Access : uint8_t {
   HostWrite,         // written by the CPU before submission (staging buffers)
   Present,           // handed to the swapchain
   ColorAttachment,   // drawn into by a render pass (the UI), loading what is there
+  Count,             // not an access: the number of them (keep last)
 };
 
 struct AccessInfo {
+  Access kind;  // the row's own enumerator, so the table can prove it is in enum order
   std::string_view name;
   VkPipelineStageFlags2 stage;
   VkAccessFlags2 access;
@@ -34,9 +40,16 @@ struct AccessInfo {
   bool buffer_ok;
   VkImageUsageFlags image_usage;    // what an image needs to be created with for this access
   VkBufferUsageFlags buffer_usage;  // ...and a buffer
+  // The descriptor a shader reaches an image (buffer) through with this access; none for
+  // accesses no shader makes (transfers, host, presentation, attachments).
+  std::optional<DescriptorType> image_descriptor;
+  std::optional<DescriptorType> buffer_descriptor;
 };
 
 const AccessInfo& access_info(Access access);
+
+// The descriptor for `access` of an image or a buffer; nullopt where no shader sees it.
+std::optional<DescriptorType> descriptor_for(Access access, bool is_image);
 
 // Short names for printed plans: "COMPUTE", "SHADER_STORAGE_WRITE", "GENERAL".
 std::string stage_names(VkPipelineStageFlags2 stages);

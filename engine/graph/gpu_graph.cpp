@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "graph/shader_check.h"
 #include "vk/check.h"
 #include "vk/context.h"
 
@@ -28,91 +29,68 @@ const Buffer& PassContext::buffer(BufferHandle h) const {
   return graph_.buffer(h.index);
 }
 
-void PassContext::dispatch(const ComputePipeline& pipeline, std::initializer_list<Bind> binds,
-                           const void* push, uint32_t push_bytes, uint32_t groups_x,
-                           uint32_t groups_y, uint32_t groups_z) const {
-  const std::string& pass_name = graph_.graph().passes()[pass_].name;
-  const auto& layout = pipeline.layout_desc().bindings;
-  if (binds.size() != layout.size())
-    throw std::logic_error("pass '" + pass_name + "' binds " + std::to_string(binds.size()) +
-                           " resources to '" + pipeline.name() + "', which has " +
-                           std::to_string(layout.size()));
-  if (push_bytes != pipeline.layout_desc().push_constant_bytes)
-    throw std::logic_error("pass '" + pass_name + "' pushes " + std::to_string(push_bytes) +
-                           " bytes to '" + pipeline.name() + "', which takes " +
-                           std::to_string(pipeline.layout_desc().push_constant_bytes));
+void PassContext::record_dispatch(const void* push, uint32_t push_bytes, uint32_t groups_x,
+                                  uint32_t groups_y, uint32_t groups_z) const {
+  const PassDecl& pass = graph_.graph().passes()[pass_];
+  const ComputePipeline* pipeline = graph_.pipeline(pass_);
+  if (!pipeline) throw std::logic_error("pass '" + pass.name + "' dispatches but names no shader");
+  if (push_bytes != pass.push_bytes)
+    throw std::logic_error("pass '" + pass.name + "' pushes " + std::to_string(push_bytes) +
+                           " bytes to '" + pass.shader + "', but declares " +
+                           std::to_string(pass.push_bytes));
 
-  std::vector<VkDescriptorImageInfo> images(binds.size());
-  std::vector<VkDescriptorBufferInfo> buffers(binds.size());
+  // One write per declaration the shader sees, at the binding the declaration took.
+  std::vector<VkDescriptorImageInfo> images(pass.binding_count);
+  std::vector<VkDescriptorBufferInfo> buffers(pass.binding_count);
   std::vector<VkWriteDescriptorSet> writes;
-  uint32_t binding = 0;
-  for (const Bind& b : binds) {
-    if (b.type != layout[binding])
-      throw std::logic_error("pass '" + pass_name + "': binding " + std::to_string(binding) +
-                             " of '" + pipeline.name() + "' has another descriptor type");
-    Access access = declared(b.resource, b.slot).access;
-    bool storage = access == Access::StorageRead || access == Access::StorageWrite ||
-                   access == Access::StorageReadWrite;
-    bool ok = (b.type == BindingType::StorageImage && storage) ||
-              (b.type == BindingType::SampledImage && access == Access::SampledRead) ||
-              (b.type == BindingType::StorageBuffer && storage) ||
-              (b.type == BindingType::UniformBuffer && access == Access::UniformRead);
-    if (!ok)
-      throw std::logic_error("pass '" + pass_name + "' binds '" +
-                             graph_.graph().resource(b.resource).name +
-                             "' in a way its declared access (" +
-                             std::string(access_info(access).name) + ") does not allow");
+  for (const AccessDecl& a : pass.accesses) {
+    if (!a.descriptor) continue;
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstBinding = binding;
+    w.dstBinding = a.binding;
     w.descriptorCount = 1;
-    switch (b.type) {
-      case BindingType::StorageImage:
-      case BindingType::SampledImage: {
-        const Image& img = graph_.image(b.resource, b.slot, frame_);
-        bool sampled = b.type == BindingType::SampledImage;
+    w.descriptorType = vk_descriptor_type(*a.descriptor);
+    switch (*a.descriptor) {
+      case DescriptorType::StorageImage:
+      case DescriptorType::SampledImage: {
+        const Image& img = graph_.image(a.resource, a.slot, frame_);
+        bool sampled = *a.descriptor == DescriptorType::SampledImage;
         // Storage descriptors take one mip level; sampled ones see the whole chain.
-        VkImageView view = sampled ? img.view() : img.mip_view(b.mip >= 0 ? uint32_t(b.mip) : 0u);
-        images[binding] = {sampled ? graph_.sampler(b.sampler) : VK_NULL_HANDLE, view,
-                           access_info(access).layout};
-        w.descriptorType =
-            sampled ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-        w.pImageInfo = &images[binding];
+        VkImageView view = sampled ? img.view() : img.mip_view(a.mip.value_or(0));
+        images[a.binding] = {sampled ? graph_.sampler(a.sampler) : VK_NULL_HANDLE, view,
+                             access_info(a.access).layout};
+        w.pImageInfo = &images[a.binding];
         break;
       }
-      case BindingType::StorageBuffer:
-      case BindingType::UniformBuffer: {
-        const Buffer& buf = graph_.buffer(b.resource);
-        buffers[binding] = {buf.buffer(), 0, VK_WHOLE_SIZE};
-        w.descriptorType = b.type == BindingType::UniformBuffer ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                                : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        w.pBufferInfo = &buffers[binding];
+      case DescriptorType::StorageBuffer:
+      case DescriptorType::UniformBuffer:
+        buffers[a.binding] = {graph_.buffer(a.resource).buffer(), 0, VK_WHOLE_SIZE};
+        w.pBufferInfo = &buffers[a.binding];
         break;
-      }
     }
     writes.push_back(w);
-    ++binding;
   }
-  vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline());
+  vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline->pipeline());
   if (!writes.empty()) {
-    VkDescriptorSet set = graph_.descriptors().allocate(pipeline.set_layout());
+    VkDescriptorSet set = graph_.descriptors().allocate(pipeline->set_layout());
     for (VkWriteDescriptorSet& w : writes) w.dstSet = set;
     vkUpdateDescriptorSets(context_.device(), static_cast<uint32_t>(writes.size()), writes.data(),
                            0, nullptr);
-    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0,
+    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline->layout(), 0, 1, &set, 0,
                             nullptr);
   }
   if (push_bytes)
-    vkCmdPushConstants(cmd_, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes, push);
+    vkCmdPushConstants(cmd_, pipeline->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes, push);
   vkCmdDispatch(cmd_, groups_x, groups_y, groups_z);
 }
 
 // ---- GpuGraph ---------------------------------------------------------------------------------
 
 GpuGraph::GpuGraph(const Context& context, Allocator& allocator, const Samplers& samplers,
-                   RenderGraph graph)
+                   PipelineCache& pipelines, RenderGraph graph)
     : context_(context),
       allocator_(allocator),
       samplers_(samplers),
+      pipelines_(pipelines),
       graph_(std::move(graph)),
       descriptors_(context) {}
 
@@ -144,6 +122,7 @@ void GpuGraph::bind_import(BufferHandle h, const Buffer& buffer) {
 
 void GpuGraph::build(CompileOptions options) {
   if (built_) throw std::logic_error("GpuGraph::build called twice");
+  if (pipelines_.reflection()) check_shaders(graph_, pipelines_.reflection());
   // A first compile tells which resources are alive; their GPU objects then report the real
   // memory requirements the final plan aliases with.
   Plan draft = compile(graph_, {.aliasing = options.aliasing});
@@ -195,6 +174,14 @@ void GpuGraph::build(CompileOptions options) {
                                             MemoryUse::DeviceLocal, what);
     for (uint32_t r : slot.resources) transient_images_.at(r).bind(memory.memory, 0);
     slot_memory_.push_back(memory);
+  }
+
+  pipelines_of_pass_.assign(graph_.passes().size(), nullptr);
+  for (uint32_t p : plan_.order) {
+    const PassDecl& pass = graph_.passes()[p];
+    if (!pass.shader.empty())
+      pipelines_of_pass_[p] =
+          &pipelines_.get(pass.shader, {pass.descriptor_layout(), pass.push_bytes});
   }
   built_ = true;
 }

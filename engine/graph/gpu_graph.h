@@ -1,13 +1,14 @@
-// Executes a compiled render graph on the GPU: creates the transient and history images, binds
-// aliased transients to shared memory slots, and records each frame's barriers (from the plan)
-// and passes (their execute callbacks) into a command buffer.
+// Executes a compiled render graph on the GPU: creates the transient and history images and the
+// passes' pipelines, binds aliased transients to shared memory slots, and records each frame's
+// barriers (from the plan) and passes (their execute callbacks, whose dispatches get descriptors
+// written from the pass's declarations) into a command buffer.
 #pragma once
 
 #include <array>
 #include <functional>
-#include <initializer_list>
 #include <map>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "graph/plan.h"
@@ -22,33 +23,6 @@ namespace nimbus {
 class Context;
 class GpuGraph;
 
-// One descriptor of a dispatch: binding i of set 0 is the i-th Bind in the list.
-struct Bind {
-  BindingType type;
-  uint32_t resource;
-  HistorySlot slot = HistorySlot::Current;
-  SamplerKind sampler = SamplerKind::LinearClamp;
-  int mip = -1;  // storage images: bind this mip level only (-1: the whole image, level 0)
-
-  static Bind storage(ImageHandle h) { return {BindingType::StorageImage, h.index}; }
-  static Bind sampled(ImageHandle h, SamplerKind s = SamplerKind::LinearClamp) {
-    return {BindingType::SampledImage, h.index, HistorySlot::Current, s};
-  }
-  // The previous frame of a history image, sampled or as a storage image.
-  static Bind history(ImageHandle h, SamplerKind s = SamplerKind::LinearClamp) {
-    return {BindingType::SampledImage, h.index, HistorySlot::Previous, s};
-  }
-  static Bind history_storage(ImageHandle h) {
-    return {BindingType::StorageImage, h.index, HistorySlot::Previous};
-  }
-  static Bind storage_mip(ImageHandle h, uint32_t level) {
-    return {BindingType::StorageImage, h.index, HistorySlot::Current, SamplerKind::LinearClamp,
-            static_cast<int>(level)};
-  }
-  static Bind storage(BufferHandle h) { return {BindingType::StorageBuffer, h.index}; }
-  static Bind uniform(BufferHandle h) { return {BindingType::UniformBuffer, h.index}; }
-};
-
 // What a pass's execute callback gets: its command buffer and the physical resources it
 // declared. Asking for a resource the pass did not declare is a logic error (thrown).
 class PassContext {
@@ -59,21 +33,17 @@ class PassContext {
   const Image& image(ImageHandle h, HistorySlot slot = HistorySlot::Current) const;
   const Buffer& buffer(BufferHandle h) const;
 
-  // Binds pipeline and descriptors, pushes constants and dispatches `groups` workgroups.
-  void dispatch(const ComputePipeline& pipeline, std::initializer_list<Bind> binds,
-                const void* push, uint32_t push_bytes, uint32_t groups_x, uint32_t groups_y,
-                uint32_t groups_z = 1) const;
-  // For pipelines without push constants.
-  struct NoPush {};
-  void dispatch(const ComputePipeline& pipeline, std::initializer_list<Bind> binds, NoPush,
-                uint32_t groups_x, uint32_t groups_y, uint32_t groups_z = 1) const {
-    dispatch(pipeline, binds, nullptr, 0, groups_x, groups_y, groups_z);
-  }
+  // Binds the pass's pipeline (its shader()) and a descriptor set written from its declarations,
+  // pushes `push` (its push<>() struct) and dispatches `groups` workgroups.
   template <typename Push>
-  void dispatch(const ComputePipeline& pipeline, std::initializer_list<Bind> binds,
-                const Push& push, uint32_t groups_x, uint32_t groups_y,
+  requires std::is_class_v<Push> && std::is_trivially_copyable_v<Push>
+  void dispatch(const Push& push, uint32_t groups_x, uint32_t groups_y,
                 uint32_t groups_z = 1) const {
-    dispatch(pipeline, binds, &push, sizeof(Push), groups_x, groups_y, groups_z);
+    record_dispatch(&push, sizeof(Push), groups_x, groups_y, groups_z);
+  }
+  // For shaders without push constants.
+  void dispatch(uint32_t groups_x, uint32_t groups_y, uint32_t groups_z = 1) const {
+    record_dispatch(nullptr, 0, groups_x, groups_y, groups_z);
   }
   static uint32_t groups(uint32_t size, uint32_t local) { return (size + local - 1) / local; }
 
@@ -83,6 +53,8 @@ class PassContext {
               uint64_t frame)
       : graph_(graph), context_(context), pass_(pass), cmd_(cmd), frame_(frame) {}
   const AccessDecl& declared(uint32_t resource, HistorySlot slot) const;
+  void record_dispatch(const void* push, uint32_t push_bytes, uint32_t groups_x, uint32_t groups_y,
+                       uint32_t groups_z) const;
 
   const GpuGraph& graph_;
   const Context& context_;
@@ -96,15 +68,19 @@ class GpuGraph {
   // Called around every recorded pass (timing capture hooks in here).
   using PassHook = std::function<void(VkCommandBuffer, uint32_t pass, bool begin)>;
 
+  // `pipelines` provides the passes' shaders (and, with reflection, checks them); it must
+  // outlive the GpuGraph.
   GpuGraph(const Context& context, Allocator& allocator, const Samplers& samplers,
-           RenderGraph graph);
+           PipelineCache& pipelines, RenderGraph graph);
   ~GpuGraph();
 
   // Physical objects for imported resources; they must outlive the GpuGraph.
   void bind_import(ImageHandle h, const Image& image);
   void bind_import(BufferHandle h, const Buffer& buffer);
 
-  // Compiles with the device's real memory requirements and creates every graph-owned resource.
+  // Checks every pass's declarations against its shader's reflection (GraphError naming pass,
+  // binding and both types), compiles with the device's real memory requirements, and creates
+  // every graph-owned resource and the live passes' pipelines.
   void build(CompileOptions options = {});
 
   // Records frame `frame` (0 = first: clears history, runs run-once passes).
@@ -118,6 +94,8 @@ class GpuGraph {
   const Image& image(uint32_t resource, HistorySlot slot, uint64_t frame) const;
   const Buffer& buffer(uint32_t resource) const;
   VkSampler sampler(SamplerKind kind) const { return samplers_.get(kind); }
+  // The pipeline of a live pass that names a shader, else null.
+  const ComputePipeline* pipeline(uint32_t pass) const { return pipelines_of_pass_.at(pass); }
   DescriptorArena& descriptors() const { return descriptors_; }
 
   // Tests only: the plan the GPU executes, to break on purpose and see validation object.
@@ -130,7 +108,9 @@ class GpuGraph {
   const Context& context_;
   Allocator& allocator_;
   const Samplers& samplers_;
+  PipelineCache& pipelines_;
   RenderGraph graph_;
+  std::vector<const ComputePipeline*> pipelines_of_pass_;
   Plan plan_;
   bool built_ = false;
   PassHook hook_;

@@ -206,7 +206,7 @@ class Simulator {
     for (uint32_t p : plan_.order) {
       if (frame > 0 && passes[p].run_once) continue;
       Step step{StepKind::Pass, p, {}};
-      for (const AccessDecl& a : passes[p].accesses)
+      for (const AccessDecl& a : passes[p].synchronised_accesses())
         access(a.resource, a.slot, a.access, frame, step.barriers);
       out.steps.push_back(std::move(step));
     }

@@ -1,8 +1,37 @@
 #include "graph/render_graph.h"
 
+#include <algorithm>
+
 namespace nimbus {
 
-PassBuilder& PassBuilder::add(uint32_t resource, bool is_image, HistorySlot slot, Access access) {
+std::vector<AccessDecl> PassDecl::synchronised_accesses() const {
+  std::vector<AccessDecl> out;
+  for (const AccessDecl& a : accesses) {
+    auto same = [&](const AccessDecl& o) { return o.resource == a.resource && o.slot == a.slot; };
+    auto it = std::find_if(out.begin(), out.end(), same);
+    if (it == out.end())
+      out.push_back(a);
+    else if (it->access != a.access)
+      it->access = Access::StorageReadWrite;  // only storage accesses may repeat (PassBuilder::add)
+  }
+  return out;
+}
+
+std::vector<DescriptorType> PassDecl::descriptor_layout() const {
+  std::vector<DescriptorType> out(binding_count);
+  for (const AccessDecl& a : accesses)
+    if (a.descriptor) out.at(a.binding) = *a.descriptor;
+  return out;
+}
+
+namespace {
+bool is_storage(Access a) {
+  return a == Access::StorageRead || a == Access::StorageWrite || a == Access::StorageReadWrite;
+}
+}  // namespace
+
+PassBuilder& PassBuilder::add(uint32_t resource, bool is_image, HistorySlot slot, Access access,
+                              SamplerKind sampler, std::optional<Mip> mip) {
   PassDecl& pass = graph_.passes_[pass_];
   if (resource >= graph_.resources_.size())
     throw GraphError("pass '" + pass.name + "' uses an invalid resource handle");
@@ -11,10 +40,19 @@ PassBuilder& PassBuilder::add(uint32_t resource, bool is_image, HistorySlot slot
   if (res.is_image != is_image || (is_image ? !info.image_ok : !info.buffer_ok))
     throw GraphError("pass '" + pass.name + "' cannot use " + (res.is_image ? "image" : "buffer") +
                      " '" + res.name + "' as " + std::string(info.name));
-  for (const AccessDecl& a : pass.accesses)
-    if (a.resource == resource && a.slot == slot)
+  if (mip && mip->level >= res.image.mip_levels)
+    throw GraphError("pass '" + pass.name + "' uses mip level " + std::to_string(mip->level) +
+                     " of '" + res.name + "', which has " + std::to_string(res.image.mip_levels));
+  for (const AccessDecl& a : pass.accesses) {
+    if (a.resource != resource || a.slot != slot) continue;
+    // One image at two levels (a mip chain step) is two bindings but one synchronised access.
+    bool two_levels =
+        is_storage(a.access) && is_storage(access) && a.mip && mip && *a.mip != mip->level;
+    if (!two_levels)
       throw GraphError("pass '" + pass.name + "' declares '" + res.name +
-                       "' twice; use storage_read_write for read-modify-write");
+                       "' twice; use storage_read_write for read-modify-write, or storage "
+                       "declarations of two mip levels");
+  }
   if (slot == HistorySlot::Previous) {
     if (res.kind != ResourceKind::History)
       throw GraphError("pass '" + pass.name + "' reads the history of '" + res.name +
@@ -23,21 +61,40 @@ PassBuilder& PassBuilder::add(uint32_t resource, bool is_image, HistorySlot slot
       throw GraphError("pass '" + pass.name + "' writes the previous frame of '" + res.name +
                        "'; history is read-only");
   }
-  pass.accesses.push_back({resource, slot, access});
+  AccessDecl decl{resource, slot, access, descriptor_for(access, is_image)};
+  if (decl.descriptor) decl.binding = pass.binding_count++;
+  decl.sampler = sampler;
+  decl.mip = mip ? std::optional<uint32_t>(mip->level) : std::nullopt;
+  pass.accesses.push_back(decl);
   return *this;
 }
 
-PassBuilder& PassBuilder::storage_read(ImageHandle h) {
-  return add(h.index, true, HistorySlot::Current, Access::StorageRead);
+PassBuilder& PassBuilder::shader(std::string name) {
+  PassDecl& pass = graph_.passes_[pass_];
+  if (name.empty()) throw GraphError("pass '" + pass.name + "' names an empty shader");
+  if (!pass.shader.empty())
+    throw GraphError("pass '" + pass.name + "' names two shaders ('" + pass.shader + "', '" + name +
+                     "')");
+  pass.shader = std::move(name);
+  return *this;
 }
-PassBuilder& PassBuilder::storage_write(ImageHandle h) {
-  return add(h.index, true, HistorySlot::Current, Access::StorageWrite);
+
+PassBuilder& PassBuilder::push_bytes(uint32_t bytes) {
+  graph_.passes_[pass_].push_bytes = bytes;
+  return *this;
 }
-PassBuilder& PassBuilder::storage_read_write(ImageHandle h) {
-  return add(h.index, true, HistorySlot::Current, Access::StorageReadWrite);
+
+PassBuilder& PassBuilder::storage_read(ImageHandle h, std::optional<Mip> mip) {
+  return add(h.index, true, HistorySlot::Current, Access::StorageRead, {}, mip);
 }
-PassBuilder& PassBuilder::sampled_read(ImageHandle h) {
-  return add(h.index, true, HistorySlot::Current, Access::SampledRead);
+PassBuilder& PassBuilder::storage_write(ImageHandle h, std::optional<Mip> mip) {
+  return add(h.index, true, HistorySlot::Current, Access::StorageWrite, {}, mip);
+}
+PassBuilder& PassBuilder::storage_read_write(ImageHandle h, std::optional<Mip> mip) {
+  return add(h.index, true, HistorySlot::Current, Access::StorageReadWrite, {}, mip);
+}
+PassBuilder& PassBuilder::sampled_read(ImageHandle h, SamplerKind sampler) {
+  return add(h.index, true, HistorySlot::Current, Access::SampledRead, sampler);
 }
 PassBuilder& PassBuilder::transfer_src(ImageHandle h) {
   return add(h.index, true, HistorySlot::Current, Access::TransferSrc);
@@ -48,8 +105,8 @@ PassBuilder& PassBuilder::transfer_dst(ImageHandle h) {
 PassBuilder& PassBuilder::color_attachment(ImageHandle h) {
   return add(h.index, true, HistorySlot::Current, Access::ColorAttachment);
 }
-PassBuilder& PassBuilder::history_read(ImageHandle h, Access access) {
-  return add(h.index, true, HistorySlot::Previous, access);
+PassBuilder& PassBuilder::history_read(ImageHandle h, Access access, SamplerKind sampler) {
+  return add(h.index, true, HistorySlot::Previous, access, sampler);
 }
 PassBuilder& PassBuilder::storage_read(BufferHandle h) {
   return add(h.index, false, HistorySlot::Current, Access::StorageRead);

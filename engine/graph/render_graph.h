@@ -2,9 +2,13 @@
 // gpu_graph.h for execution).
 //
 // A pass declares, by name, each resource it touches and *how* (an Access from access.h), plus an
-// execute callback that records its dispatches. It never records a barrier: the graph derives
-// all of them. Passes run in declaration order; a pass may only read what an earlier pass wrote
-// in the same frame, except
+// execute callback that records its commands. It never records a barrier: the graph derives
+// all of them. Each declaration is written once: a compute pass also names its shader and its
+// push-constant struct, and every declaration a shader sees takes the next binding of set 0 in
+// declaration order (0, 1, 2, ...; transfers take none). The GPU graph derives the pipeline
+// layout and the descriptor writes from that list, and graph/shader_check.h checks it against
+// the shader's reflection. Passes run in declaration order; a pass may only read what an earlier
+// pass wrote in the same frame, except
 //   - imported resources declared as holding valid contents at frame start, and
 //   - history reads, which see what the resource held at the end of the previous frame (on the
 //     first frame the graph clears it to zero first, so nobody reads garbage).
@@ -22,6 +26,8 @@
 
 #include "graph/access.h"
 #include "graph/resource_desc.h"
+#include "vk/descriptor_type.h"
+#include "vk/resources.h"
 
 namespace nimbus {
 
@@ -69,10 +75,21 @@ struct ResourceDecl {
   std::optional<Access> final_access;  // transition to this at the end of every frame
 };
 
+// One mip level of an image, for storage declarations that see a single level (mip-chain passes
+// read level - 1 and write level of the same image: two declarations of one resource).
+struct Mip {
+  uint32_t level;
+};
+
 struct AccessDecl {
   uint32_t resource;
   HistorySlot slot;
   Access access;
+  // What the shader sees, when it sees the resource at all (descriptor_for(access, is_image)).
+  std::optional<DescriptorType> descriptor;
+  uint32_t binding = 0;                            // set 0 binding, when `descriptor` is set
+  SamplerKind sampler = SamplerKind::LinearClamp;  // sampled images
+  std::optional<uint32_t> mip;  // storage images: this level only (default: level 0)
 };
 
 struct PassDecl {
@@ -81,6 +98,16 @@ struct PassDecl {
   std::function<void(PassContext&)> execute;
   bool side_effect = false;
   bool run_once = false;
+  std::string shader;          // compute shader by name; empty for passes recording their own
+  uint32_t push_bytes = 0;     // sizeof the push-constant struct, 0 for none
+  uint32_t binding_count = 0;  // descriptors declared: bindings 0 .. binding_count - 1
+
+  // The declarations the barriers are planned from: one per resource and history slot, in first
+  // declaration order. Two storage declarations of one image at two mip levels merge into one
+  // read-write, since the graph synchronises whole images.
+  std::vector<AccessDecl> synchronised_accesses() const;
+  // Descriptor type of each binding, 0 .. binding_count - 1: the pass's set 0 layout.
+  std::vector<DescriptorType> descriptor_layout() const;
 };
 
 class RenderGraph;
@@ -90,15 +117,26 @@ class PassBuilder {
  public:
   PassBuilder(RenderGraph& graph, uint32_t pass) : graph_(graph), pass_(pass) {}
 
-  PassBuilder& storage_read(ImageHandle image);
-  PassBuilder& storage_write(ImageHandle image);
-  PassBuilder& storage_read_write(ImageHandle image);
-  PassBuilder& sampled_read(ImageHandle image);
+  // The compute shader the pass dispatches (by registry name) and its push-constant struct; the
+  // GPU graph creates the pipeline at build().
+  PassBuilder& shader(std::string name);
+  template <typename Push>
+  PassBuilder& push() {
+    return push_bytes(static_cast<uint32_t>(sizeof(Push)));
+  }
+  PassBuilder& push_bytes(uint32_t bytes);
+
+  // Storage images see level 0, or the one level given.
+  PassBuilder& storage_read(ImageHandle image, std::optional<Mip> mip = std::nullopt);
+  PassBuilder& storage_write(ImageHandle image, std::optional<Mip> mip = std::nullopt);
+  PassBuilder& storage_read_write(ImageHandle image, std::optional<Mip> mip = std::nullopt);
+  PassBuilder& sampled_read(ImageHandle image, SamplerKind sampler = SamplerKind::LinearClamp);
   PassBuilder& transfer_src(ImageHandle image);
   PassBuilder& transfer_dst(ImageHandle image);
   PassBuilder& color_attachment(ImageHandle image);
   // Reads the previous frame's contents of a history image (sampled or storage read).
-  PassBuilder& history_read(ImageHandle image, Access access = Access::SampledRead);
+  PassBuilder& history_read(ImageHandle image, Access access = Access::SampledRead,
+                            SamplerKind sampler = SamplerKind::LinearClamp);
 
   PassBuilder& storage_read(BufferHandle buffer);
   PassBuilder& storage_write(BufferHandle buffer);
@@ -112,7 +150,9 @@ class PassBuilder {
   PassBuilder& execute(std::function<void(PassContext&)> callback);
 
  private:
-  PassBuilder& add(uint32_t resource, bool is_image, HistorySlot slot, Access access);
+  PassBuilder& add(uint32_t resource, bool is_image, HistorySlot slot, Access access,
+                   SamplerKind sampler = SamplerKind::LinearClamp,
+                   std::optional<Mip> mip = std::nullopt);
   RenderGraph& graph_;
   uint32_t pass_;
 };

@@ -4,8 +4,8 @@
 
 namespace nimbus {
 
-FrameGraph build_frame_graph(RenderGraph& graph, PipelineCache& pipelines,
-                             const FrameSettings& settings, const CloudTextureHandles& textures) {
+FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
+                             const CloudTextureHandles& textures) {
   const uint32_t w = settings.width, h = settings.height;
   const Scene& scene = settings.scene;
   const bool temporal = scene.temporal.enabled;
@@ -20,25 +20,24 @@ FrameGraph build_frame_graph(RenderGraph& graph, PipelineCache& pipelines,
       });
   frame.counters = graph.create_buffer("cloud counters", {sizeof(gpu::CloudCounters)});
   add_clear_counters_pass(graph, frame.counters);
-  ImageHandle sky = add_sky_pass(graph, pipelines, params, textures, w, h);
+  ImageHandle sky = add_sky_pass(graph, params, textures, w, h);
   CloudTraceOutputs trace =
-      add_cloud_trace_pass(graph, pipelines, params, textures, frame.counters, w, h, temporal);
-  ImageHandle clouds =
-      temporal ? add_reprojection_pass(graph, pipelines, params, trace, w, h) : trace.clouds;
-  ImageHandle rays = add_god_rays_pass(graph, pipelines, params, clouds);
+      add_cloud_trace_pass(graph, params, textures, frame.counters, w, h, temporal);
+  ImageHandle clouds = temporal ? add_reprojection_pass(graph, params, trace, w, h) : trace.clouds;
+  ImageHandle rays = add_god_rays_pass(graph, params, clouds);
   // The god rays carry the sun's light; with the sun behind the camera the pass writes zeros.
   glm::vec3 ray_color = glm::vec3(make_frame_params(scene, w, h, 0, 0).sun_radiance);
-  ImageHandle composite = add_composite_pass(graph, pipelines, sky, clouds, rays, trace.debug,
-                                             textures, settings.debug_view, ray_color);
+  ImageHandle composite = add_composite_pass(graph, sky, clouds, rays, trace.debug, textures,
+                                             settings.debug_view, ray_color);
   if (temporal) {
     frame.hdr = composite;
   } else {
     // Without reprojection, a static camera's frames accumulate into their mean.
     bool moving =
         scene.path.yaw_dps != 0 || scene.path.pitch_dps != 0 || scene.path.forward_mps != 0;
-    frame.hdr = add_accumulate_pass(graph, pipelines, composite, !moving);
+    frame.hdr = add_accumulate_pass(graph, composite, !moving);
   }
-  frame.ldr = add_tonemap_pass(graph, pipelines, frame.hdr, scene.tonemap.exposure,
+  frame.ldr = add_tonemap_pass(graph, frame.hdr, scene.tonemap.exposure,
                                settings.debug_view != NIMBUS_VIEW_NONE);
   return frame;
 }

@@ -8,7 +8,6 @@
 #include "graph/render_graph.h"
 #include "io/scene.h"
 #include "passes/passes.h"
-#include "vk/compute_pipeline.h"
 
 namespace nimbus {
 
@@ -31,8 +30,8 @@ struct FrameGraph {
 
 // Adds frame-parameter upload, sky, cloud trace, reprojection (temporal) or accumulation (not),
 // god rays, composite and tonemapping. The cloud textures must be written (or imported as
-// sampled) before.
-FrameGraph build_frame_graph(RenderGraph& graph, PipelineCache& pipelines,
-                             const FrameSettings& settings, const CloudTextureHandles& textures);
+// sampled) before. Needs no GPU: the GPU graph creates the pipelines when it is built.
+FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
+                             const CloudTextureHandles& textures);
 
 }  // namespace nimbus

@@ -46,7 +46,7 @@ Renderer::Renderer(const Context& context)
     : context_(context),
       allocator_(context),
       samplers_(context),
-      pipelines_(context, &nimbus::shaders::spirv),
+      pipelines_(context, &nimbus::shaders::spirv, &nimbus::shaders::reflection),
       commands_(context),
       noise_(std::make_unique<Noise>()) {
   const ImageDesc descs[3] = {base_noise_desc(), detail_noise_desc(), noise_2d_desc()};
@@ -88,7 +88,7 @@ CloudTextureHandles Renderer::import_textures(RenderGraph& graph, const Scene& s
         add_upload_pass(graph, "upload " + noise_->images[i].name(), *handles[i],
                         add_staging(noise_->images[i].name() + " staging", noise_->pending[i]));
     } else {
-      add_noise_bake_passes(graph, pipelines_, t);
+      add_noise_bake_passes(graph, t);
     }
   }
 
@@ -119,7 +119,7 @@ CloudTextureHandles Renderer::import_textures(RenderGraph& graph, const Scene& s
       add_upload_pass(graph, "upload weather map", t.weather,
                       add_staging("weather staging", loaded.pixels));
     else
-      add_weather_pass(graph, pipelines_, t.weather, make_weather_params(scene, desc.width));
+      add_weather_pass(graph, t.weather, make_weather_params(scene, desc.width));
   }
   noise_->weather_key = key;
   // Every texture ends the frame ready for sampling, the state later graphs import it in.
@@ -133,7 +133,7 @@ void Renderer::run(RenderGraph graph, uint32_t frames, bool aliasing,
                    const std::vector<std::unique_ptr<Buffer>>& staging,
                    const std::function<void(GpuGraph&)>& bind, std::string* plan_text,
                    ProfileResult* profile, uint32_t warmup) {
-  GpuGraph gpu(context_, allocator_, samplers_, std::move(graph));
+  GpuGraph gpu(context_, allocator_, samplers_, pipelines_, std::move(graph));
   bind_textures(gpu, staging);
   bind(gpu);
   gpu.build({.aliasing = aliasing});
@@ -190,9 +190,10 @@ std::unique_ptr<Renderer::LiveGraph> Renderer::build_live(
   auto live = std::make_unique<LiveGraph>();
   RenderGraph graph;
   CloudTextureHandles textures = import_textures(graph, settings.scene, live->staging);
-  live->frame = build_frame_graph(graph, pipelines_, settings, textures);
+  live->frame = build_frame_graph(graph, settings, textures);
   extend(graph, live->frame);
-  live->gpu = std::make_unique<GpuGraph>(context_, allocator_, samplers_, std::move(graph));
+  live->gpu =
+      std::make_unique<GpuGraph>(context_, allocator_, samplers_, pipelines_, std::move(graph));
   bind_textures(*live->gpu, live->staging);
   bind(*live->gpu);
   live->gpu->build();
@@ -219,7 +220,7 @@ RenderResult Renderer::execute(const RenderRequest& request, const ProgressFn& p
   RenderGraph graph;
   std::vector<std::unique_ptr<Buffer>> staging;
   CloudTextureHandles textures = import_textures(graph, request.frame.scene, staging);
-  FrameGraph frame = build_frame_graph(graph, pipelines_, request.frame, textures);
+  FrameGraph frame = build_frame_graph(graph, request.frame, textures);
 
   const VkDeviceSize bytes = VkDeviceSize(w) * h * (request.output == FrameOutput::Hdr ? 8 : 4);
   Buffer readback(context_, allocator_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,

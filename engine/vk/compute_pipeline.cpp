@@ -6,22 +6,6 @@
 #include "vk/context.h"
 
 namespace nimbus {
-namespace {
-VkDescriptorType descriptor_type(BindingType type) {
-  switch (type) {
-    case BindingType::StorageImage:
-      return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    case BindingType::SampledImage:
-      return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    case BindingType::StorageBuffer:
-      return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    case BindingType::UniformBuffer:
-      return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-  }
-  return VK_DESCRIPTOR_TYPE_MAX_ENUM;
-}
-}  // namespace
-
 ComputePipeline::ComputePipeline(const Context& context, std::string name,
                                  std::span<const uint32_t> spirv, PipelineLayoutDesc layout)
     : context_(context), name_(std::move(name)), desc_(std::move(layout)) {
@@ -29,7 +13,7 @@ ComputePipeline::ComputePipeline(const Context& context, std::string name,
   std::vector<VkDescriptorSetLayoutBinding> bindings;
   for (uint32_t i = 0; i < desc_.bindings.size(); ++i)
     bindings.push_back(
-        {i, descriptor_type(desc_.bindings[i]), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+        {i, vk_descriptor_type(desc_.bindings[i]), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   set_info.bindingCount = static_cast<uint32_t>(bindings.size());
   set_info.pBindings = bindings.data();
@@ -68,8 +52,9 @@ ComputePipeline::~ComputePipeline() {
   vkDestroyDescriptorSetLayout(device, set_layout_, nullptr);
 }
 
-PipelineCache::PipelineCache(const Context& context, SpirvLookup lookup)
-    : context_(context), lookup_(std::move(lookup)) {}
+PipelineCache::PipelineCache(const Context& context, SpirvLookup lookup,
+                             ReflectionLookup reflection)
+    : context_(context), lookup_(std::move(lookup)), reflection_(std::move(reflection)) {}
 
 const ComputePipeline& PipelineCache::get(const std::string& shader,
                                           const PipelineLayoutDesc& layout) {

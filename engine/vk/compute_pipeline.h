@@ -1,6 +1,6 @@
-// Compute pipelines with one descriptor set (set 0) and optional push constants. The binding list
-// is declared next to the pass that uses the shader; the validation layer checks it against the
-// SPIR-V.
+// Compute pipelines with one descriptor set (set 0) and optional push constants. The render graph
+// derives each layout from the declarations of the pass that uses the shader and checks it
+// against the shader's reflection (graph/shader_check.h) before it asks for the pipeline.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -14,14 +14,14 @@
 #include <string_view>
 #include <vector>
 
+#include "vk/descriptor_type.h"
+
 namespace nimbus {
 
 class Context;
 
-enum class BindingType : uint8_t { StorageImage, SampledImage, StorageBuffer, UniformBuffer };
-
 struct PipelineLayoutDesc {
-  std::vector<BindingType> bindings;  // binding i of set 0
+  std::vector<DescriptorType> bindings;  // binding i of set 0
   uint32_t push_constant_bytes = 0;
   bool operator==(const PipelineLayoutDesc&) const = default;
 };
@@ -49,17 +49,23 @@ class ComputePipeline {
   VkPipeline pipeline_ = VK_NULL_HANDLE;
 };
 
+// A shader library's contents by shader name (the file name without extension): its SPIR-V words,
+// and spirv-cross's JSON reflection of them. Both are empty for an unknown name.
 using SpirvLookup = std::function<std::span<const uint32_t>(std::string_view)>;
+using ReflectionLookup = std::function<std::string_view(std::string_view)>;
 
 // Creates each pipeline once, by shader name, from an embedded SPIR-V registry.
 class PipelineCache {
  public:
-  PipelineCache(const Context& context, SpirvLookup lookup);
+  // Without `reflection`, shaders are not checked against the passes that use them.
+  PipelineCache(const Context& context, SpirvLookup lookup, ReflectionLookup reflection = {});
   const ComputePipeline& get(const std::string& shader, const PipelineLayoutDesc& layout);
+  const ReflectionLookup& reflection() const { return reflection_; }
 
  private:
   const Context& context_;
   SpirvLookup lookup_;
+  ReflectionLookup reflection_;
   std::map<std::string, std::unique_ptr<ComputePipeline>> pipelines_;
 };
 

@@ -1,0 +1,242 @@
+// Every pass of the real frame graph against its shader, with no GPU: the pass's one resource
+// list (binding numbers, descriptor types, read or write) and its push-constant struct, against
+// spirv-cross's reflection of the shader's SPIR-V, embedded at build time. A shader edited out of
+// step with its pass fails here, naming pass, binding and both types; the second half of the file
+// shows that each kind of disagreement does.
+#include <gtest/gtest.h>
+#include <nimbus_shaders.h>
+#include <nimbus_test_shaders.h>
+
+#include <set>
+
+#include "graph/shader_check.h"
+#include "renderer/frame_graph.h"
+#include "renderer/renderer.h"
+
+namespace nimbus {
+namespace {
+
+CloudTextureHandles import_cloud_textures(RenderGraph& graph) {
+  const ImageDesc weather{.width = 512, .height = 512, .format = VK_FORMAT_R8G8B8A8_UNORM};
+  return {graph.import_image("base noise", Renderer::base_noise_desc()),
+          graph.import_image("detail noise", Renderer::detail_noise_desc()),
+          graph.import_image("noise 2d", Renderer::noise_2d_desc()),
+          graph.import_image("weather map", weather)};
+}
+
+// The frame `nimbus render` builds on its first run: noise bake with mip chains, weather map,
+// then the frame passes.
+RenderGraph real_frame(bool temporal, uint32_t debug_view) {
+  RenderGraph graph;
+  CloudTextureHandles textures = import_cloud_textures(graph);
+  add_noise_bake_passes(graph, textures);
+  add_weather_pass(graph, textures.weather, gpu::WeatherParams{});
+  FrameSettings settings{.scene = default_scene(), .width = 96, .height = 54};
+  settings.scene.temporal.enabled = temporal;
+  settings.debug_view = debug_view;
+  build_frame_graph(graph, settings, textures);
+  return graph;
+}
+
+std::string check_error(const RenderGraph& graph, const ReflectionLookup& reflection) {
+  try {
+    check_shaders(graph, reflection);
+  } catch (const GraphError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ShaderBindings, EveryShaderHasItsReflectionEmbedded) {
+  for (std::string_view name : shaders::names()) {
+    SCOPED_TRACE(std::string(name));
+    ASSERT_FALSE(shaders::reflection(name).empty());
+    EXPECT_NO_THROW(parse_reflection(shaders::reflection(name)));
+  }
+  EXPECT_TRUE(shaders::reflection("no such shader").empty());
+}
+
+TEST(ShaderBindings, ReflectionGivesBindingsTypesAndPushConstantSizes) {
+  ShaderInterface clouds = parse_reflection(shaders::reflection("clouds"));
+  const DescriptorType U = DescriptorType::UniformBuffer, T = DescriptorType::SampledImage,
+                       I = DescriptorType::StorageImage, B = DescriptorType::StorageBuffer;
+  const std::vector<DescriptorType> want = {U, T, T, T, T, I, I, B, I};
+  ASSERT_EQ(clouds.bindings.size(), want.size());
+  for (uint32_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(clouds.bindings[i].set, 0u);
+    EXPECT_EQ(clouds.bindings[i].binding, i);
+    EXPECT_EQ(clouds.bindings[i].type, want[i]) << "binding " << i;
+  }
+  EXPECT_TRUE(clouds.bindings[5].writeonly);  // the cloud image is only stored to
+  EXPECT_FALSE(clouds.bindings[7].readonly);  // the counters are added to atomically
+  EXPECT_EQ(clouds.push_constant_bytes, 0u);
+
+  EXPECT_EQ(parse_reflection(shaders::reflection("tonemap")).push_constant_bytes,
+            sizeof(gpu::TonemapParams));
+  EXPECT_EQ(parse_reflection(shaders::reflection("downsample_3d")).push_constant_bytes,
+            sizeof(gpu::DownsampleParams));
+  EXPECT_EQ(parse_reflection(shaders::reflection("bake_base_noise")).push_constant_bytes,
+            sizeof(gpu::NoiseBakeParams));
+  EXPECT_TRUE(parse_reflection(shaders::reflection("downsample_3d")).bindings[0].readonly);
+}
+
+// What the real shaders do not use: see tests/shaders/test_reflection.comp.
+TEST(ShaderBindings, ReflectionParserHandlesMatricesArraysStructsSetsAndOtherTypes) {
+  ShaderInterface s = parse_reflection(test_shaders::reflection("test_reflection"));
+  EXPECT_EQ(s.push_constant_bytes, 100u);  // mat4, float[3], {vec2, float}, uint
+  ASSERT_EQ(s.bindings.size(), 3u);
+  EXPECT_EQ(s.bindings[0].binding, 1u);
+  EXPECT_EQ(s.bindings[0].type, DescriptorType::StorageBuffer);
+  EXPECT_TRUE(s.bindings[0].writeonly);
+  EXPECT_EQ(s.bindings[1].binding, 3u);
+  EXPECT_EQ(s.bindings[1].type, std::nullopt);
+  EXPECT_EQ(s.bindings[1].type_name, "uniform texel buffer");
+  EXPECT_EQ(s.bindings[2].set, 1u);
+  EXPECT_EQ(s.bindings[2].type, DescriptorType::SampledImage);
+  EXPECT_EQ(s.bindings[2].count, 2u);
+  EXPECT_THROW(parse_reflection("{ not json"), ReflectionError);
+}
+
+TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
+  std::set<std::string> used;
+  for (bool temporal : {true, false})
+    for (uint32_t view = NIMBUS_VIEW_NONE; view <= NIMBUS_VIEW_LIGHT_DENSITY; ++view) {
+      SCOPED_TRACE((temporal ? "temporal, view " : "not temporal, view ") + std::to_string(view));
+      RenderGraph graph = real_frame(temporal, view);
+      size_t with_shader = 0;
+      for (const PassDecl& pass : graph.passes()) {
+        // A pass a shader sees resources of must name that shader, or nothing checks it.
+        if (pass.binding_count > 0) {
+          EXPECT_FALSE(pass.shader.empty()) << pass.name;
+        }
+        if (pass.shader.empty()) continue;
+        ++with_shader;
+        used.insert(pass.shader);
+      }
+      EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
+      // bake x3, mip chains 7 + 5, weather, sky, trace, god rays, composite, tonemap, and
+      // reprojection or accumulation
+      EXPECT_EQ(with_shader, 22u);
+      EXPECT_EQ(graph.find_pass(temporal ? "reprojection" : "accumulate") >= 0, true);
+    }
+  // Together the graphs use every shader Nimbus ships, so every shader was checked.
+  std::set<std::string> all;
+  for (std::string_view name : shaders::names()) all.insert(std::string(name));
+  EXPECT_EQ(used, all);
+}
+
+// ---- each kind of disagreement, and what it says ----------------------------------------------
+
+struct TonemapInputs {
+  RenderGraph graph;
+  ImageHandle hdr =
+      graph.create_image("hdr", {.width = 8, .height = 8, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
+  ImageHandle ldr =
+      graph.create_image("ldr", {.width = 8, .height = 8, .format = VK_FORMAT_R8G8B8A8_UNORM});
+};
+
+TEST(ShaderBindings, SwappedDeclarationsNameThePassTheBindingAndBothTypes) {
+  TonemapInputs t;
+  t.graph.add_pass("tonemap")
+      .shader("tonemap")
+      .push<gpu::TonemapParams>()
+      .storage_write(t.ldr)
+      .sampled_read(t.hdr);
+  EXPECT_EQ(check_error(t.graph, &shaders::reflection),
+            "pass 'tonemap': binding 0 is declared as storage image ('ldr', storage-write) but "
+            "shader 'tonemap' has a combined image sampler there");
+}
+
+TEST(ShaderBindings, AWrongDescriptorTypeIsNamed) {
+  RenderGraph graph;
+  BufferHandle params = graph.create_buffer("frame params", {sizeof(gpu::FrameParams)});
+  ImageHandle noise =
+      graph.import_image("noise 2d", Renderer::noise_2d_desc(), Access::SampledRead);
+  ImageHandle sky =
+      graph.create_image("sky", {.width = 8, .height = 8, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
+  graph.add_pass("sky").shader("sky").storage_read(params).sampled_read(noise).storage_write(sky);
+  EXPECT_EQ(check_error(graph, &shaders::reflection),
+            "pass 'sky': binding 0 is declared as storage buffer ('frame params', storage-read) "
+            "but shader 'sky' has a uniform buffer there");
+}
+
+TEST(ShaderBindings, AnUndeclaredShaderBindingIsNamed) {
+  TonemapInputs t;
+  t.graph.add_pass("tonemap").shader("tonemap").push<gpu::TonemapParams>().sampled_read(t.hdr);
+  EXPECT_EQ(check_error(t.graph, &shaders::reflection),
+            "pass 'tonemap': binding 1 is not declared but shader 'tonemap' has a storage image "
+            "there (the pass declares bindings 0-0 of set 0)");
+}
+
+TEST(ShaderBindings, ADeclarationTheShaderLacksIsNamed) {
+  TonemapInputs t;
+  ImageHandle extra = t.graph.create_image(
+      "extra", {.width = 8, .height = 8, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
+  t.graph.add_pass("tonemap")
+      .shader("tonemap")
+      .push<gpu::TonemapParams>()
+      .sampled_read(t.hdr)
+      .storage_write(t.ldr)
+      .sampled_read(extra);
+  EXPECT_EQ(check_error(t.graph, &shaders::reflection),
+            "pass 'tonemap': binding 2 is declared as combined image sampler ('extra', "
+            "sampled-read) but shader 'tonemap' has no binding 2");
+}
+
+TEST(ShaderBindings, AReadDeclaredAsAWriteIsNamed) {
+  RenderGraph graph;
+  ImageHandle base = graph.import_image("base noise", Renderer::base_noise_desc());
+  // downsample_3d reads binding 0 and writes binding 1; this pass declares the opposite.
+  graph.add_pass("base noise mip 1")
+      .shader("downsample_3d")
+      .push<gpu::DownsampleParams>()
+      .storage_write(base, Mip{1})
+      .storage_read(base, Mip{0});
+  EXPECT_EQ(check_error(graph, &shaders::reflection),
+            "pass 'base noise mip 1': binding 0 is declared as storage image ('base noise', "
+            "storage-write) but shader 'downsample_3d' has a readonly storage image there");
+}
+
+TEST(ShaderBindings, APushConstantSizeMismatchIsNamed) {
+  TonemapInputs t;
+  t.graph.add_pass("tonemap")
+      .shader("tonemap")
+      .push<gpu::NoiseBakeParams>()
+      .sampled_read(t.hdr)
+      .storage_write(t.ldr);
+  EXPECT_EQ(check_error(t.graph, &shaders::reflection),
+            "pass 'tonemap': push constants are declared as 8 bytes but shader 'tonemap' has a "
+            "32-byte push-constant block");
+}
+
+TEST(ShaderBindings, AnUnknownShaderIsNamed) {
+  TonemapInputs t;
+  t.graph.add_pass("tonemap").shader("tone_map").sampled_read(t.hdr).storage_write(t.ldr);
+  EXPECT_EQ(check_error(t.graph, &shaders::reflection),
+            "pass 'tonemap' names shader 'tone_map', which the shader library does not hold");
+}
+
+TEST(ShaderBindings, ShaderBindingsOutsideSetZeroOrOfOtherTypesAreNamed) {
+  RenderGraph graph;
+  BufferHandle out = graph.create_buffer("out", {16});
+  graph.add_pass("reflect").shader("test_reflection").push_bytes(100).storage_write(out);
+  // binding 0 is declared, but the shader has nothing there (its buffer is at binding 1)
+  EXPECT_EQ(check_error(graph, &test_shaders::reflection),
+            "pass 'reflect': binding 0 is declared as storage buffer ('out', storage-write) but "
+            "shader 'test_reflection' has no binding 0");
+  ShaderInterface s = parse_reflection(test_shaders::reflection("test_reflection"));
+  s.bindings.erase(s.bindings.begin(), s.bindings.begin() + 2);  // keep set 1's sampler pair
+  RenderGraph none;
+  none.add_pass("reflect").shader("test_reflection").push_bytes(100).side_effect();
+  try {
+    check_pass_shader(none, none.passes()[0], s);
+    ADD_FAILURE() << "a set 1 binding went unnoticed";
+  } catch (const GraphError& e) {
+    EXPECT_STREQ(e.what(),
+                 "pass 'reflect': set 1 binding 0 is not declared but shader 'test_reflection' "
+                 "has an array of 2 combined image samplers there (the pass declares no bindings)");
+  }
+}
+
+}  // namespace
+}  // namespace nimbus
