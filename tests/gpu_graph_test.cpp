@@ -182,23 +182,34 @@ TEST(GpuGraph, DispatchesThatDisagreeWithTheirPassAreRejected) {
   struct Short {
     float value;
   };
-  for (bool name_shader : {true, false}) {
+  struct SameSize {  // as large as TestParams, but not it
+    float values[6];
+  };
+  static_assert(sizeof(SameSize) == sizeof(gpu::TestParams));
+  enum class Wrong { NoShader, Size, Struct };
+  for (Wrong wrong : {Wrong::NoShader, Wrong::Size, Wrong::Struct}) {
     RenderGraph graph;
     ImageHandle a = graph.create_image("a", rgba32f());
     PassBuilder pass = graph.add_pass("fill a");
-    if (name_shader) pass.shader("test_fill").push<gpu::TestParams>();
-    pass.storage_write(a).execute([&](PassContext& ctx) { ctx.dispatch(Short{1}, 1, 1); });
+    if (wrong != Wrong::NoShader) pass.shader("test_fill").push<gpu::TestParams>();
+    pass.storage_write(a).execute([&](PassContext& ctx) {
+      if (wrong == Wrong::Struct)
+        ctx.dispatch(SameSize{}, 1, 1);
+      else
+        ctx.dispatch(Short{1}, 1, 1);
+    });
     graph.mark_output(a);
     GpuGraph gpu(rig.context, rig.allocator, rig.samplers, rig.pipelines, std::move(graph));
     gpu.build();
     VkCommandBuffer cmd = rig.commands.begin();
+    const char* want = wrong == Wrong::NoShader ? "names no shader"
+                       : wrong == Wrong::Size   ? "pushes 4 bytes"
+                                                : "pushes a struct other than";
     try {
       gpu.record(cmd, 0);
-      ADD_FAILURE() << "recorded a dispatch its pass does not allow";
+      ADD_FAILURE() << "recorded a dispatch its pass does not allow: " << want;
     } catch (const std::logic_error& e) {
-      EXPECT_NE(std::string(e.what()).find(name_shader ? "pushes 4 bytes" : "names no shader"),
-                std::string::npos)
-          << e.what();
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
     }
     rig.commands.submit_and_wait();
   }

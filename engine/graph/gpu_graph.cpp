@@ -29,7 +29,8 @@ const Buffer& PassContext::buffer(BufferHandle h) const {
   return graph_.buffer(h.index);
 }
 
-void PassContext::record_dispatch(const void* push, uint32_t push_bytes, uint32_t groups_x,
+void PassContext::record_dispatch(const void* push, uint32_t push_bytes,
+                                  const std::type_info* push_type, uint32_t groups_x,
                                   uint32_t groups_y, uint32_t groups_z) const {
   const PassDecl& pass = graph_.graph().passes()[pass_];
   const ComputePipeline* pipeline = graph_.pipeline(pass_);
@@ -38,6 +39,12 @@ void PassContext::record_dispatch(const void* push, uint32_t push_bytes, uint32_
     throw std::logic_error("pass '" + pass.name + "' pushes " + std::to_string(push_bytes) +
                            " bytes to '" + pass.shader + "', but declares " +
                            std::to_string(pass.push_bytes));
+  // Same size is not enough where the pass named its struct: a different struct would reach
+  // the shader's fields at the wrong offsets.
+  if (push_type && pass.push_type && *push_type != *pass.push_type)
+    throw std::logic_error("pass '" + pass.name +
+                           "' pushes a struct other than the one it "
+                           "declares with push<>()");
 
   // One write per declaration the shader sees, at the binding the declaration took.
   std::vector<VkDescriptorImageInfo> images(pass.binding_count);

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <type_traits>
+#include <typeinfo>
 #include <vector>
 
 #include "graph/plan.h"
@@ -39,11 +40,11 @@ class PassContext {
   requires std::is_class_v<Push> && std::is_trivially_copyable_v<Push>
   void dispatch(const Push& push, uint32_t groups_x, uint32_t groups_y,
                 uint32_t groups_z = 1) const {
-    record_dispatch(&push, sizeof(Push), groups_x, groups_y, groups_z);
+    record_dispatch(&push, sizeof(Push), &typeid(Push), groups_x, groups_y, groups_z);
   }
   // For shaders without push constants.
   void dispatch(uint32_t groups_x, uint32_t groups_y, uint32_t groups_z = 1) const {
-    record_dispatch(nullptr, 0, groups_x, groups_y, groups_z);
+    record_dispatch(nullptr, 0, nullptr, groups_x, groups_y, groups_z);
   }
   static uint32_t groups(uint32_t size, uint32_t local) { return (size + local - 1) / local; }
 
@@ -53,8 +54,8 @@ class PassContext {
               uint64_t frame)
       : graph_(graph), context_(context), pass_(pass), cmd_(cmd), frame_(frame) {}
   const AccessDecl& declared(uint32_t resource, HistorySlot slot) const;
-  void record_dispatch(const void* push, uint32_t push_bytes, uint32_t groups_x, uint32_t groups_y,
-                       uint32_t groups_z) const;
+  void record_dispatch(const void* push, uint32_t push_bytes, const std::type_info* push_type,
+                       uint32_t groups_x, uint32_t groups_y, uint32_t groups_z) const;
 
   const GpuGraph& graph_;
   const Context& context_;

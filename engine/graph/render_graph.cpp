@@ -81,6 +81,12 @@ PassBuilder& PassBuilder::shader(std::string name) {
 
 PassBuilder& PassBuilder::push_bytes(uint32_t bytes) {
   graph_.passes_[pass_].push_bytes = bytes;
+  graph_.passes_[pass_].push_type = nullptr;
+  return *this;
+}
+
+PassBuilder& PassBuilder::push_type(const std::type_info& type) {
+  graph_.passes_[pass_].push_type = &type;
   return *this;
 }
 

@@ -22,6 +22,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "graph/access.h"
@@ -98,8 +99,9 @@ struct PassDecl {
   std::function<void(PassContext&)> execute;
   bool side_effect = false;
   bool run_once = false;
-  std::string shader;          // compute shader by name; empty for passes recording their own
-  uint32_t push_bytes = 0;     // sizeof the push-constant struct, 0 for none
+  std::string shader;       // compute shader by name; empty for passes recording their own
+  uint32_t push_bytes = 0;  // sizeof the push-constant struct, 0 for none
+  const std::type_info* push_type = nullptr;  // that struct, when declared with push<T>()
   uint32_t binding_count = 0;  // descriptors declared: bindings 0 .. binding_count - 1
 
   // The declarations the barriers are planned from: one per resource and history slot, in first
@@ -122,8 +124,10 @@ class PassBuilder {
   PassBuilder& shader(std::string name);
   template <typename Push>
   PassBuilder& push() {
-    return push_bytes(static_cast<uint32_t>(sizeof(Push)));
+    push_bytes(static_cast<uint32_t>(sizeof(Push)));
+    return push_type(typeid(Push));
   }
+  // Only a size, for tests of shaders without a C++ struct.
   PassBuilder& push_bytes(uint32_t bytes);
 
   // Storage images see level 0, or the one level given.
@@ -153,6 +157,7 @@ class PassBuilder {
   PassBuilder& add(uint32_t resource, bool is_image, HistorySlot slot, Access access,
                    SamplerKind sampler = SamplerKind::LinearClamp,
                    std::optional<Mip> mip = std::nullopt);
+  PassBuilder& push_type(const std::type_info& type);
   RenderGraph& graph_;
   uint32_t pass_;
 };
