@@ -1,5 +1,6 @@
 // Scenes: JSON files of named parameters. Every parameter has a documented unit, range and
-// default in one table (scene.cpp); `nimbus scene-keys` prints it as Markdown for docs/scenes.md.
+// default in one table (scene_table.h); `nimbus scene-keys` prints it as Markdown for
+// docs/scenes.md.
 // A scene can be three lines, and a typo, a wrong type or an out-of-range value is an error that
 // names the file, the key and the range.
 #pragma once
@@ -9,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "io/scene_table.h"
+
 namespace nimbus {
 
 class SceneError : public std::runtime_error {
@@ -16,69 +19,35 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Units, ranges and defaults live in the key table; scene_defaults() fills them in.
+// One member per row of the key table (scene_table.h), grouped as the keys are; defaults,
+// units and ranges live there too, and scene_defaults() fills them in.
+#define NIMBUS_SCENE_TYPE_Number float
+#define NIMBUS_SCENE_TYPE_Integer float  // whole numbers are floats: the shaders read them so
+#define NIMBUS_SCENE_TYPE_Switch bool
+#define NIMBUS_SCENE_TYPE_Text std::string
+#define NIMBUS_SCENE_MEMBER(group, member, Type, ...) NIMBUS_SCENE_TYPE_##Type member{};
+#define NIMBUS_SCENE_STRUCT(group, Struct, title)  \
+  struct Struct {                                  \
+    NIMBUS_SCENE_KEYS_##group(NIMBUS_SCENE_MEMBER) \
+  } group{};
+#define NIMBUS_SCENE_TOP(group, title) NIMBUS_SCENE_KEYS_##group(NIMBUS_SCENE_MEMBER)
+
 struct Scene {
   std::string description;
   std::filesystem::path folder;  // where the scene file is: relative paths resolve from here
-  struct Camera {
-    float east_km, north_km, altitude_m, fov_deg, yaw_deg, pitch_deg;
-  } camera{};
-  // A camera path: constant rates from the camera above, one frame every frame_s seconds (which
-  // also advances the scene time, so the wind moves the clouds).
-  struct Path {
-    float yaw_dps, pitch_dps, forward_mps, frame_s;
-  } path{};
-  struct Sun {
-    float elevation_deg, azimuth_deg, intensity;
-  } sun{};
-  float time_s = 0;
-  struct Wind {
-    float speed_mps, direction_deg, skew_m, updraft_mps;
-  } wind{};
-  struct Clouds {
-    float bottom_km, top_km, coverage, density, extinction_per_km, erosion;
-  } clouds{};
-  struct Noise {
-    float base_period_km, detail_period_km, curl_period_km, curl_strength_m;
-  } noise{};
-  struct Weather {
-    float period_km, cells, seed, coverage_bias, precipitation_bias, type_bias;
-    std::string image;  // PNG or EXR weather map instead of the generated one
-  } weather{};
-  struct Light {
-    float eccentricity, silver_intensity, silver_spread, powder, ambient, precipitation_absorption,
-        cone_length_m, multiple_scattering;
-  } light{};
-  struct March {
-    float min_steps, max_steps, max_distance_km, haze_km;
-    bool jitter;
-  } march{};
-  struct Cirrus {
-    float coverage, altitude_km, period_km;
-  } cirrus{};
-  struct Sky {
-    float ground_albedo;
-  } sky{};
-  struct Optimise {
-    bool early_termination, adaptive_steps, empty_space_skipping, cheap_sampling, cheap_lighting;
-  } optimise{};
-  struct Temporal {
-    bool enabled;
-    float blend, clip_sigma;
-  } temporal{};
-  struct GodRays {
-    bool enabled;
-    float strength, decay, samples;
-  } god_rays{};
-  struct Tonemap {
-    float exposure;
-  } tonemap{};
+  NIMBUS_SCENE_GROUPS(NIMBUS_SCENE_STRUCT, NIMBUS_SCENE_TOP)
 };
+
+#undef NIMBUS_SCENE_TOP
+#undef NIMBUS_SCENE_STRUCT
+#undef NIMBUS_SCENE_MEMBER
 
 enum class SceneKeyType { Number, Integer, Switch, Text };
 
 struct SceneKey {
-  std::string key;  // dotted path: "sun.elevation_deg"
+  std::string key;    // dotted path: "sun.elevation_deg"
+  std::string group;  // the key's group in the table: "sun" (the prefix; "time" for time_s)
+  std::string label;  // short human name: "elevation"
   SceneKeyType type;
   std::string unit;
   double min, max;           // Number, Integer
@@ -91,11 +60,24 @@ struct SceneKey {
 // Every key a scene may set, in documentation order.
 const std::vector<SceneKey>& scene_keys();
 
+// The key groups in documentation order, with a title for panels ("god_rays": "God rays").
+struct SceneKeyGroup {
+  std::string name;
+  std::string title;
+};
+const std::vector<SceneKeyGroup>& scene_key_groups();
+
 // Every key at its documented default.
 Scene scene_defaults();
 
 // Parses scene JSON over the defaults; `origin` names the source in errors.
 Scene parse_scene(const std::string& json_text, const std::string& origin);
+
+// Applies `--set key=value` overrides in order, over a loaded scene. VALUE is read as JSON
+// (0.3, true, "text"); a value that is not JSON is taken as text, so `weather.image=w.png` needs
+// no quotes. Every value passes the same checks, with the same messages, as the key in a file;
+// errors begin "--set: ". A relative text path is taken from the working directory.
+void apply_overrides(Scene& scene, const std::vector<std::string>& overrides);
 Scene load_scene(const std::filesystem::path& path);
 // The scene used when none is given (scenes/cumulus.json, embedded at build time).
 Scene default_scene();

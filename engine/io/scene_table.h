@@ -1,0 +1,140 @@
+// The scene key table: one row per key a scene file (or `--set`) may set. Everything else about
+// a key is generated from its row: the Scene member (scene.h), the loader with its default and
+// range check, the JSON save, the `nimbus scene-keys` Markdown (docs/scenes.md), the demo's
+// widget and the `--set key=value` override (scene.cpp).
+//
+// A row is
+//   X(group, member, Type, "label", "unit", min, max, default, "meaning")
+// - group, member: the key is "group.member" and the field Scene::group.member;
+// - Type: Number (a float), Integer (a float holding a whole number), Switch (a bool; write
+//   "on/off", 0, 1 for unit and range) or Text (a std::string; "path", 0, 0, "");
+// - label: a short human name, shown by the demo next to the unit;
+// - min, max: the range the renderer handles sensibly (checked on load), default inside it;
+// - meaning: one line for the docs and the demo's tooltip.
+// Rows of a group are in documentation order; NIMBUS_SCENE_GROUPS orders the groups.
+#pragma once
+
+// clang-format off
+#define NIMBUS_SCENE_KEYS_camera(X) \
+  X(camera, east_km, Number, "east", "km", -1000, 1000, 0, "camera position east of the origin") \
+  X(camera, north_km, Number, "north", "km", -1000, 1000, 0, "camera position north of the origin") \
+  X(camera, altitude_m, Number, "altitude", "m", 0, 12000, 50, "camera height above the ground") \
+  X(camera, fov_deg, Number, "field of view", "degrees", 10, 120, 60, "vertical field of view") \
+  X(camera, yaw_deg, Number, "yaw", "degrees", -360, 360, 0, "view direction: 0 north (-z), 90 east (+x)") \
+  X(camera, pitch_deg, Number, "pitch", "degrees", -89, 89, 8, "view elevation above the horizon")
+
+// A camera path: constant rates from the camera above, one frame every frame_s seconds (which
+// also advances the scene time, so the wind moves the clouds).
+#define NIMBUS_SCENE_KEYS_path(X) \
+  X(path, yaw_dps, Number, "turn rate", "degrees/s", -360, 360, 0, "camera path: turn rate (positive: to the east)") \
+  X(path, pitch_dps, Number, "pitch rate", "degrees/s", -90, 90, 0, "camera path: pitch rate") \
+  X(path, forward_mps, Number, "forward speed", "m/s", -5000, 5000, 0, "camera path: horizontal speed along the initial heading") \
+  X(path, frame_s, Number, "frame time", "s", 0.001, 60, 0.0333333, "time between frames (advances the path and the wind)")
+
+#define NIMBUS_SCENE_KEYS_sun(X) \
+  X(sun, elevation_deg, Number, "elevation", "degrees", -10, 90, 25, "sun height above the horizon") \
+  X(sun, azimuth_deg, Number, "azimuth", "degrees", -360, 360, 30, "sun direction, same convention as yaw") \
+  X(sun, intensity, Number, "intensity", "", 0, 200, 20, "sun irradiance above the atmosphere (scene units)")
+
+// The one key without a group: Scene::time_s.
+#define NIMBUS_SCENE_KEYS_time(X) \
+  X(time, time_s, Number, "scene time", "s", 0, 1e6, 0, "scene time: moves the clouds with the wind")
+
+#define NIMBUS_SCENE_KEYS_wind(X) \
+  X(wind, speed_mps, Number, "speed", "m/s", 0, 100, 10, "cloud drift speed") \
+  X(wind, direction_deg, Number, "direction", "degrees", -360, 360, 90, "direction the wind blows toward, same convention as yaw") \
+  X(wind, skew_m, Number, "skew", "m", 0, 5000, 600, "how far cloud tops lean downwind of their bases") \
+  X(wind, updraft_mps, Number, "updraft", "m/s", 0, 10, 0.5, "slow upward drift of the noise")
+
+#define NIMBUS_SCENE_KEYS_clouds(X) \
+  X(clouds, bottom_km, Number, "bottom", "km", 0.1, 10, 1.5, "cloud layer bottom above the ground") \
+  X(clouds, top_km, Number, "top", "km", 0.5, 15, 4.5, "cloud layer top (at least 0.2 km above the bottom)") \
+  X(clouds, coverage, Number, "coverage", "x", 0, 2, 1, "scales the weather map's coverage") \
+  X(clouds, density, Number, "density", "x", 0, 10, 1, "scales the density everywhere") \
+  X(clouds, extinction_per_km, Number, "extinction", "1/km", 1, 500, 40, "extinction at density 1 (how quickly light is lost)") \
+  X(clouds, erosion, Number, "erosion", "", 0, 1, 0.6, "how much detail noise eats into the edges")
+
+#define NIMBUS_SCENE_KEYS_noise(X) \
+  X(noise, base_period_km, Number, "base period", "km", 1, 200, 14, "tile size of the base-shape volume") \
+  X(noise, detail_period_km, Number, "detail period", "km", 0.1, 20, 1.0, "tile size of the detail volume") \
+  X(noise, curl_period_km, Number, "curl period", "km", 0.5, 50, 5, "tile size of the curl noise") \
+  X(noise, curl_strength_m, Number, "curl strength", "m", 0, 2000, 250, "how far curl noise pushes detail samples")
+
+#define NIMBUS_SCENE_KEYS_weather(X) \
+  X(weather, period_km, Number, "period", "km", 5, 1000, 60, "tile size of the weather map") \
+  X(weather, cells, Integer, "cells", "", 1, 32, 5, "noise cells across the generated weather map") \
+  X(weather, seed, Integer, "seed", "", 0, 1000000, 1, "seed of the generated weather map") \
+  X(weather, coverage_bias, Number, "coverage bias", "", -1, 1, 0, "added to the generated coverage") \
+  X(weather, precipitation_bias, Number, "precipitation bias", "", -1, 1, 0, "added to the generated precipitation") \
+  X(weather, type_bias, Number, "type bias", "", -1, 1, 0.3, "added to the generated type (0 stratus, 0.5 stratocumulus, 1 cumulus)") \
+  X(weather, image, Text, "image", "path", 0, 0, "", "PNG or EXR weather map (R coverage, G precipitation, B type) instead of the generated one; relative to the scene file")
+
+#define NIMBUS_SCENE_KEYS_light(X) \
+  X(light, eccentricity, Number, "eccentricity", "", 0, 0.99, 0.6, "Henyey-Greenstein g of the main lobe") \
+  X(light, silver_intensity, Number, "silver intensity", "", 0, 2, 0.7, "strength of the silver-lining lobe") \
+  X(light, silver_spread, Number, "silver spread", "", 0, 0.99, 0.1, "width of the silver-lining lobe") \
+  X(light, powder, Number, "powder", "", 0, 1, 0.6, "strength of the powdered-sugar darkening") \
+  X(light, ambient, Number, "ambient", "x", 0, 4, 1, "sky light on the clouds") \
+  X(light, precipitation_absorption, Number, "rain absorption", "x", 0, 10, 3, "extra absorption per unit precipitation (darker rain clouds)") \
+  X(light, multiple_scattering, Number, "multiple scattering", "x", 0, 8, 2, "isotropic multiply-scattered light (brightens clouds lit from behind the viewer)") \
+  X(light, cone_length_m, Number, "light cone length", "m", 50, 5000, 600, "length of the light cone toward the sun")
+
+#define NIMBUS_SCENE_KEYS_march(X) \
+  X(march, min_steps, Integer, "min steps", "", 4, 512, 48, "steps of the shortest (zenith) rays") \
+  X(march, max_steps, Integer, "max steps", "", 8, 1024, 128, "steps of the longest (horizon) rays") \
+  X(march, max_distance_km, Number, "max distance", "km", 5, 400, 60, "rays stop marching after this distance") \
+  X(march, haze_km, Number, "haze distance", "km", 1, 1000, 45, "distance at which clouds fade 63% into the sky") \
+  X(march, jitter, Switch, "jitter", "on/off", 0, 1, true, "Halton-jitter the ray start per frame")
+
+#define NIMBUS_SCENE_KEYS_cirrus(X) \
+  X(cirrus, coverage, Number, "coverage", "", 0, 1, 0, "coverage of the high cirrus layer") \
+  X(cirrus, altitude_km, Number, "altitude", "km", 5, 15, 9, "height of the cirrus layer") \
+  X(cirrus, period_km, Number, "period", "km", 2, 200, 25, "tile size of the cirrus texture")
+
+#define NIMBUS_SCENE_KEYS_sky(X) \
+  X(sky, ground_albedo, Number, "ground albedo", "", 0, 1, 0.035, "brightness of the ground/ocean below the horizon")
+
+// The thesis's optimisations [7.1-7.4]; shared/gpu_params.h (NIMBUS_SWITCHES) maps each to its
+// shader flag and its benchmark row.
+#define NIMBUS_SCENE_KEYS_optimise(X) \
+  X(optimise, early_termination, Switch, "early termination", "on/off", 0, 1, true, "stop a ray once transmittance < 0.01") \
+  X(optimise, adaptive_steps, Switch, "adaptive steps", "on/off", 0, 1, true, "step count by ray length (min to max steps)") \
+  X(optimise, empty_space_skipping, Switch, "empty-space skipping", "on/off", 0, 1, true, "double the step in empty space, step back on a hit") \
+  X(optimise, cheap_sampling, Switch, "cheap sampling", "on/off", 0, 1, true, "skip the detail noise where the base is empty") \
+  X(optimise, cheap_lighting, Switch, "cheap lighting", "on/off", 0, 1, true, "march toward the sun only inside cloud")
+
+#define NIMBUS_SCENE_KEYS_temporal(X) \
+  X(temporal, enabled, Switch, "enabled", "on/off", 0, 1, true, "trace a quarter of the pixels per frame and reproject the rest") \
+  X(temporal, blend, Number, "blend", "", 0.02, 1, 0.1, "smallest weight of a new sample in a pixel's running mean") \
+  X(temporal, clip_sigma, Number, "clip box", "sigmas", 0.5, 8, 2.5, "history is clipped to the mean +- this many deviations of the new samples nearby")
+
+#define NIMBUS_SCENE_KEYS_god_rays(X) \
+  X(god_rays, enabled, Switch, "enabled", "on/off", 0, 1, true, "crepuscular rays from the sun through cloud gaps") \
+  X(god_rays, strength, Number, "strength", "x", 0, 4, 0.5, "brightness of the rays") \
+  X(god_rays, decay, Number, "decay", "", 0.8, 1, 0.97, "fall-off per sample along a ray") \
+  X(god_rays, samples, Integer, "samples", "", 4, 128, 48, "samples per pixel toward the sun")
+
+#define NIMBUS_SCENE_KEYS_tonemap(X) \
+  X(tonemap, exposure, Number, "exposure", "x", 0.01, 100, 1, "linear exposure before the filmic curve")
+
+// The groups in documentation order: GROUP(group, StructName, "panel title") is the member
+// Scene::group of type Scene::StructName with the rows of NIMBUS_SCENE_KEYS_group; TOP(group,
+// "panel title") puts its rows' members on Scene itself (the key is then just the member).
+#define NIMBUS_SCENE_GROUPS(GROUP, TOP) \
+  GROUP(camera, Camera, "Camera") \
+  GROUP(path, Path, "Camera path") \
+  GROUP(sun, Sun, "Sun") \
+  TOP(time, "Time") \
+  GROUP(wind, Wind, "Wind") \
+  GROUP(clouds, Clouds, "Clouds") \
+  GROUP(noise, Noise, "Noise") \
+  GROUP(weather, Weather, "Weather map") \
+  GROUP(light, Light, "Lighting") \
+  GROUP(march, March, "Ray march") \
+  GROUP(cirrus, Cirrus, "Cirrus") \
+  GROUP(sky, Sky, "Sky") \
+  GROUP(optimise, Optimise, "Optimisations") \
+  GROUP(temporal, Temporal, "Temporal") \
+  GROUP(god_rays, GodRays, "God rays") \
+  GROUP(tonemap, Tonemap, "Tonemap")
+// clang-format on
