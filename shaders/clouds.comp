@@ -2,8 +2,8 @@
 // Cloud trace: march each camera ray through the cloud shell, front to back, with the Nubis
 // density and lighting model. Output: rgb = in-scattered light (premultiplied), a = 1 -
 // transmittance, and the transmittance-weighted distance of the cloud (for reprojection).
-// With f.trace_scale = 2 it traces one pixel of every 2x2 block into a quarter-size image, the
-// pixel given by f.trace_offset (rotating over 4 frames)   [8.2]. Each optimisation of the thesis
+// With f.temporal.trace_scale = 2 it traces one pixel of every 2x2 block into a quarter-size image, the
+// pixel given by f.temporal.trace_offset (rotating over 4 frames)   [8.2]. Each optimisation of the thesis
 // is a switch in f.flags; with all of them off the picture is the same, only slower.
 // [6.3-6.7, 7.1-7.4]
 #include "shared/gpu_params.h"
@@ -35,17 +35,17 @@ struct Point {
 Point locate(vec3 world) {
   Point s;
   float height = length(world + vec3(0.0, k_earth_radius_m, 0.0)) - k_earth_radius_m;
-  s.h = saturate((height - f.shell.x) / (f.shell.y - f.shell.x));
+  s.h = saturate((height - f.clouds.bottom_m) / (f.clouds.top_m - f.clouds.bottom_m));
   // Wind moves the clouds; their tops lean further downwind (skew); a slow updraft.   [6.5]
-  vec2 xz = world.xz - f.wind.xy - f.wind_direction.xy * f.wind.z * s.h;
-  s.p = vec3(xz.x, height - f.wind.w, xz.y);
-  s.weather = textureLod(weather_map, xz * f.noise_scale.z, 0.0).rgb;
+  vec2 xz = world.xz - f.wind.offset_m - f.wind.direction * f.wind.skew_m * s.h;
+  s.p = vec3(xz.x, height - f.wind.rise_m, xz.y);
+  s.weather = textureLod(weather_map, xz * f.weather.frequency, 0.0).rgb;
   return s;
 }
 
 float base_at(Point s, float lod) {
-  vec4 noise = textureLod(base_noise, s.p * f.noise_scale.x, lod);
-  float coverage = saturate(s.weather.r * f.cloud.x);
+  vec4 noise = textureLod(base_noise, s.p * f.noise.base_frequency, lod);
+  float coverage = saturate(s.weather.r * f.clouds.coverage);
   return base_density(noise, s.h, s.weather.b, coverage);
 }
 
@@ -58,10 +58,10 @@ float density_at(Point s, float lod) {
     return 0.0;
   }
   ++n_density;
-  vec2 curl = textureLod(noise_2d, s.p.xz * f.noise_scale.w, 0.0).rg * 2.0 - 1.0;
-  vec3 q = s.p + vec3(curl.x, 0.0, curl.y) * f.noise2.x * (1.0 - s.h);
-  vec3 detail = textureLod(detail_noise, q * f.noise_scale.y, lod).rgb;
-  return eroded_density(base, detail, s.h, f.cloud.w) * f.cloud.y;
+  vec2 curl = textureLod(noise_2d, s.p.xz * f.noise.curl_frequency, 0.0).rg * 2.0 - 1.0;
+  vec3 q = s.p + vec3(curl.x, 0.0, curl.y) * f.noise.curl_strength_m * (1.0 - s.h);
+  vec3 detail = textureLod(detail_noise, q * f.noise.detail_frequency, lod).rgb;
+  return eroded_density(base, detail, s.h, f.clouds.erosion) * f.clouds.density;
 }
 
 // Cheap base-only sample for empty-space skipping.
@@ -78,30 +78,30 @@ const vec3 k_cone[6] = vec3[6](vec3(0.38, -0.62, 0.15), vec3(-0.70, 0.22, 0.45),
 // Density toward the sun, summed along a cone of 6 samples at growing distance and spread, each
 // from a coarser mip, plus one long-distance sample; returns sum(density * step) in metres.
 float light_density(vec3 world) {
-  vec3 sun = f.sun_direction.xyz;
-  float step_len = f.light2.z / 6.0;
+  vec3 sun = f.sun.direction;
+  float step_len = f.light.cone_length_m / 6.0;
   float sum = 0.0;
   for (int i = 0; i < 6; ++i) {
     vec3 q = world + sun * (float(i) + 0.5) * step_len + k_cone[i] * step_len * float(i) * 0.5;
     sum += density_at(locate(q), float(i) * 0.5) * step_len;
     ++n_light;
   }
-  vec3 far_point = world + sun * f.light2.z * 3.0;
-  sum += density_at(locate(far_point), 3.0) * f.light2.z * 2.0;
+  vec3 far_point = world + sun * f.light.cone_length_m * 3.0;
+  sum += density_at(locate(far_point), 3.0) * f.light.cone_length_m * 2.0;
   ++n_light;
   return sum;
 }
 
 void main() {
   uvec2 cell = gl_GlobalInvocationID.xy;
-  uvec2 trace_size = (uvec2(f.width, f.height) + f.trace_scale - 1u) / f.trace_scale;
+  uvec2 trace_size = (uvec2(f.width, f.height) + f.temporal.trace_scale - 1u) / f.temporal.trace_scale;
   if (cell.x >= trace_size.x || cell.y >= trace_size.y) return;
-  uvec2 pixel = min(cell * f.trace_scale + uvec2(f.trace_offset_x, f.trace_offset_y),
+  uvec2 pixel = min(cell * f.temporal.trace_scale + uvec2(f.temporal.trace_offset_x, f.temporal.trace_offset_y),
                     uvec2(f.width, f.height) - 1u);
   vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(f.width, f.height));
-  vec3 origin = f.camera_position.xyz;
-  vec2 span = shell_interval(f.camera_position.w, dir.y, f.shell.x, f.shell.y);
-  span.y = min(span.y, span.x + f.shell.z);
+  vec3 origin = f.camera.position;
+  vec2 span = shell_interval(f.camera.altitude_m, dir.y, f.clouds.bottom_m, f.clouds.top_m);
+  span.y = min(span.y, span.x + f.march.max_distance_m);
 
   vec3 color = vec3(0.0);
   float transmittance = 1.0;
@@ -110,17 +110,17 @@ void main() {
     float length_m = span.y - span.x;
     // Adaptive steps: horizon rays are longest and get the most steps.   [7.2]
     float steps = enabled(NIMBUS_OPT_ADAPTIVE_STEPS)
-                      ? mix(f.march.x, f.march.y, saturate(length_m / f.march.z))
-                      : f.march.y;
+                      ? mix(f.march.min_steps, f.march.max_steps, saturate(length_m / f.march.horizon_length_m))
+                      : f.march.max_steps;
     float dt = length_m / steps;
     // Start inside the first step: per-pixel dither plus the frame's Halton jitter.   [8.3]
     float dither = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
-    float offset = fract(dither + (enabled(NIMBUS_OPT_JITTER) ? f.jitter.x : 0.0));
+    float offset = fract(dither + (enabled(NIMBUS_OPT_JITTER) ? f.march.jitter : 0.0));
     float t = span.x + offset * dt;
 
-    float cos_theta = dot(dir, f.sun_direction.xyz);
-    float phase = cloud_phase(cos_theta, f.light.x, f.light.y, f.light.z);
-    float sigma = f.cloud.z;
+    float cos_theta = dot(dir, f.sun.direction);
+    float phase = cloud_phase(cos_theta, f.light.eccentricity, f.light.silver_intensity, f.light.silver_spread);
+    float sigma = f.clouds.extinction_per_m;
     bool in_cloud = !enabled(NIMBUS_OPT_EMPTY_SPACE_SKIPPING);
     int empty_run = 0;
     int guard = int(steps) * 2 + 8;
@@ -144,20 +144,20 @@ void main() {
       float density = density_at(s, 0.0);
       bool light_here = density > 0.0 || !enabled(NIMBUS_OPT_CHEAP_LIGHTING);
       float tau_light = 0.0;
-      if (light_here) tau_light = light_density(world) * sigma * (1.0 + s.weather.g * f.light2.y);
+      if (light_here) tau_light = light_density(world) * sigma * (1.0 + s.weather.g * f.light.precipitation_absorption);
       if (density > 0.0) {
         empty_run = 0;
         float sigma_t = sigma * density;
         // Precipitation absorbs more: rain clouds are darker.   [5.6]
-        float absorb = 1.0 + s.weather.g * f.light2.y;
-        float energy = light_attenuation(tau_light, cos_theta) * powder(tau_light, f.light.w) * phase;
+        float absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
+        float energy = light_attenuation(tau_light, cos_theta) * powder(tau_light, f.light.powder) * phase;
         // Light scattered many times inside the cloud comes out nearly isotropically; without it a
         // cloud lit from behind the viewer would only see HG's weak back lobe.
-        energy += f.light2.w * multiple_scattering(tau_light);
+        energy += f.light.multiple_scattering * multiple_scattering(tau_light);
         // Bases get less in-scattered light than tops (Schneider 2017's height term).
         float vertical = pow(saturate(remap(s.h, 0.07, 0.24, 0.25, 1.0)), 0.8);
-        vec3 ambient = mix(f.ambient_bottom.rgb, f.ambient_top.rgb, s.h) * f.light2.x;
-        vec3 radiance = (f.sun_radiance.rgb * energy * vertical + ambient) / absorb;
+        vec3 ambient = mix(f.sky.ambient_bottom, f.sky.ambient_top, s.h) * f.light.ambient;
+        vec3 radiance = (f.sun.radiance * energy * vertical + ambient) / absorb;
         float step_transmittance = exp(-sigma_t * dt);
         color += transmittance * radiance * (1.0 - step_transmittance);
         depth_sum += transmittance * (1.0 - step_transmittance) * t;
@@ -179,7 +179,7 @@ void main() {
   float distance_m = 0.0;
   if (depth_weight > 0.0) {
     distance_m = depth_sum / depth_weight;
-    float haze = 1.0 - exp(-distance_m / f.shell.w);
+    float haze = 1.0 - exp(-distance_m / f.march.haze_m);
     color = mix(color, sky_without_sun(dir) * alpha, haze);
   }
   imageStore(cloud_out, ivec2(cell), vec4(color, alpha));

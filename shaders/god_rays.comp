@@ -15,7 +15,7 @@ layout(set = 0, binding = 2, rgba16f) uniform writeonly image2D rays;
 // Light source: clear sky around the sun.
 float source(vec2 uv) {
   vec3 dir = camera_ray(uv * vec2(f.width, f.height), vec2(f.width, f.height));
-  float near_sun = smoothstep(0.985, 1.0, dot(dir, f.sun_direction.xyz));
+  float near_sun = smoothstep(0.985, 1.0, dot(dir, f.sun.direction));
   return near_sun * (1.0 - textureLod(clouds, uv, 0.0).a);
 }
 
@@ -24,17 +24,17 @@ void main() {
   ivec2 size = imageSize(rays);
   if (pixel.x >= size.x || pixel.y >= size.y) return;
   float light = 0.0;
-  if (f.god_rays.w > 0.0) {
+  if (f.god_rays.visible > 0.0) {
     vec2 uv = (vec2(pixel) + 0.5) / vec2(size);
-    int samples = int(f.god_rays.z);
-    vec2 step_uv = (f.sun_screen.xy - uv) / float(samples);
+    int samples = int(f.god_rays.samples);
+    vec2 step_uv = (f.god_rays.sun_uv - uv) / float(samples);
     float weight = 1.0;
     for (int i = 0; i < samples; ++i) {
       light += source(uv) * weight;
-      weight *= f.god_rays.y;
+      weight *= f.god_rays.decay;
       uv += step_uv;
     }
-    light *= f.god_rays.x / float(samples);
+    light *= f.god_rays.strength / float(samples);
   }
   imageStore(rays, pixel, vec4(light));
 }

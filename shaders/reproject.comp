@@ -21,10 +21,10 @@ layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D result;
 
 // Where a world point appeared on the previous frame's screen, in uv; z < 0 when behind it.
 vec3 previous_uv(vec3 world) {
-  vec3 d = world - f.prev_camera_position.xyz;
-  float z = dot(d, f.prev_camera_forward.xyz);
-  vec2 ndc = vec2(dot(d, f.prev_camera_right.xyz) / (z * f.prev_camera_right.w),
-                  -dot(d, f.prev_camera_up.xyz) / (z * f.prev_camera_up.w));
+  vec3 d = world - f.prev_camera.position;
+  float z = dot(d, f.prev_camera.forward);
+  vec2 ndc = vec2(dot(d, f.prev_camera.right) / (z * f.prev_camera.tan_half_fov_x),
+                  -dot(d, f.prev_camera.up) / (z * f.prev_camera.tan_half_fov_y));
   return vec3(ndc * 0.5 + 0.5, z);
 }
 
@@ -32,7 +32,7 @@ void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = ivec2(f.width, f.height);
   if (pixel.x >= size.x || pixel.y >= size.y) return;
-  ivec2 offset = ivec2(f.trace_offset_x, f.trace_offset_y);
+  ivec2 offset = ivec2(f.temporal.trace_offset_x, f.temporal.trace_offset_y);
   ivec2 quarter_size = textureSize(current, 0);
   ivec2 cell = (pixel - offset) / 2;
   bool traced = all(equal((pixel - offset) & 1, ivec2(0))) && all(greaterThanEqual(pixel, offset));
@@ -59,30 +59,30 @@ void main() {
   vec4 sigma = sqrt(max(m2 / 9.0 - m1 * m1, vec4(0.0)));
 
   vec4 outcome = now;
-  if (f.temporal.z > 0.0) {
+  if (f.temporal.has_history > 0.0) {
     // Where was this pixel's cloud last frame? Clear pixels use the nearby cloud's depth (an
     // edge moving in), or the middle of the shell.
     vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(size));
     if (depth <= 0.0) depth = far_depth;
     if (depth <= 0.0) {
-      vec2 span = shell_interval(f.camera_position.w, dir.y, f.shell.x, f.shell.y);
-      depth = span.y > span.x ? mix(span.x, min(span.y, span.x + f.shell.z), 0.3) : 1e5;
+      vec2 span = shell_interval(f.camera.altitude_m, dir.y, f.clouds.bottom_m, f.clouds.top_m);
+      depth = span.y > span.x ? mix(span.x, min(span.y, span.x + f.march.max_distance_m), 0.3) : 1e5;
     }
-    vec3 world = f.camera_position.xyz + dir * depth;
-    world.xz -= f.wind.xy - f.prev_wind.xy;  // the wind carried the cloud here since last frame
+    vec3 world = f.camera.position + dir * depth;
+    world.xz -= f.wind.offset_m - f.wind.prev_offset_m;  // the wind carried the cloud here since last frame
     vec3 prev = previous_uv(world);
     if (prev.z > 0.0 && all(greaterThanEqual(prev.xy, vec2(0.0))) && all(lessThanEqual(prev.xy, vec2(1.0)))) {
       // How far this pixel's content moved since last frame, in pixels. Moving content gets a
       // tighter clip box and more of this frame's samples: history that lags behind would
       // otherwise show as a 2x2 checker where traced and untraced pixels meet.
       float motion = length((prev.xy - (vec2(pixel) + 0.5) / vec2(size)) * vec2(size));
-      float gamma = mix(f.temporal.y, 1.0, saturate(motion * 0.5));
+      float gamma = mix(f.temporal.clip_sigma, 1.0, saturate(motion * 0.5));
       vec4 box_min = m1 - gamma * sigma - 0.002, box_max = m1 + gamma * sigma + 0.002;
       vec4 past = clamp(textureLod(history, prev.xy, 0.0), box_min, box_max);
       float fresh = saturate(motion * 0.25);
       // Where traced, this frame's sample joins the running mean (more of it as motion grows);
       // elsewhere the clipped history stands.
-      outcome = traced ? mix(past, now, max(f.temporal.x, fresh)) : past;
+      outcome = traced ? mix(past, now, max(f.temporal.blend, fresh)) : past;
     }
   }
   imageStore(result, pixel, outcome);

@@ -16,20 +16,20 @@ void main() {
   vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(f.width, f.height));
   vec3 color = sky_with_sun(dir);
 
-  float cirrus_coverage = f.noise2.z;
+  float cirrus_coverage = f.cirrus.coverage;
   if (cirrus_coverage > 0.0 && dir.y > 0.0) {
-    float t = ray_sphere(f.camera_position.w, dir.y, f.noise2.y).y;
-    vec3 p = f.camera_position.xyz + dir * t;
+    float t = ray_sphere(f.camera.altitude_m, dir.y, f.cirrus.altitude_m).y;
+    vec3 p = f.camera.position + dir * t;
     // Streaks along the wind: stretch the noise 4:1 in the downwind direction.
-    vec2 xz = p.xz + f.wind.xy * 2.0;
-    vec2 along = f.wind_direction.xy, across = vec2(-along.y, along.x);
-    vec2 uv = vec2(dot(xz, along) * 0.25, dot(xz, across)) * f.noise2.w;
+    vec2 xz = p.xz + f.wind.offset_m * 2.0;
+    vec2 along = f.wind.direction, across = vec2(-along.y, along.x);
+    vec2 uv = vec2(dot(xz, along) * 0.25, dot(xz, across)) * f.cirrus.frequency;
     float n = textureLod(noise_2d, uv, 0.0).b;
     float alpha = saturate(remap(n, 1.0 - cirrus_coverage, 1.0, 0.0, 1.0));
     alpha *= saturate(dir.y * 8.0) * 0.7;  // thin near the horizon, never opaque
-    float cos_theta = dot(dir, f.sun_direction.xyz);
+    float cos_theta = dot(dir, f.sun.direction);
     // Ice crystals: strongly forward scattering, lit by sun and sky.
-    vec3 lit = f.sun_radiance.rgb * (0.1 + henyey_greenstein(cos_theta, 0.6)) + f.ambient_top.rgb;
+    vec3 lit = f.sun.radiance * (0.1 + henyey_greenstein(cos_theta, 0.6)) + f.sky.ambient_top;
     color = mix(color, lit, alpha);
   }
   imageStore(sky_out, ivec2(pixel), vec4(color, 1.0));

@@ -100,8 +100,6 @@ Scene resolve_scene(const std::string& name);
 int exit_status(const Context& context);
 int run_bake_noise(const BakeNoiseOptions& options);
 
-// Debug view names accepted by --debug-view, in NIMBUS_VIEW_* order.
-const std::vector<std::string>& debug_view_names();
 int run_devices(const GpuOptions& options);
 
 }  // namespace nimbus

@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "io/image_writer.h"
 #include "io/scene.h"
+#include "renderer/frame_params.h"
 #include "vk/check.h"
 
 namespace {

@@ -7,6 +7,7 @@
 #include "app/progress.h"
 #include "io/image_writer.h"
 #include "io/scene.h"
+#include "renderer/frame_params.h"
 #include "renderer/renderer.h"
 #include "vk/context.h"
 
@@ -49,13 +50,6 @@ int exit_status(const Context& context) {
     return k_exit_validation;
   }
   return k_exit_ok;
-}
-
-const std::vector<std::string>& debug_view_names() {
-  static const std::vector<std::string> names = {"none",    "base-noise",   "detail-noise",
-                                                 "weather", "density",      "transmittance",
-                                                 "steps",   "light-density"};
-  return names;
 }
 
 int run_render(const RenderOptions& options) {

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "io/scene.h"
 #include "shared/gpu_params.h"
@@ -18,6 +20,22 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
 void link_previous(gpu::FrameParams& params, const gpu::FrameParams* previous);
 
 gpu::WeatherParams make_weather_params(const Scene& scene, uint32_t size);
+
+// A shader switch (a row of NIMBUS_SWITCHES): the scene switch that sets a FrameParams flag.
+struct SceneSwitch {
+  const char* key;    // the scene key: "optimise.cheap_sampling"
+  uint32_t flag;      // NIMBUS_OPT_CHEAP_SAMPLING
+  const char* bench;  // its `nimbus bench` row; "" when not one of the thesis's optimisations
+  bool& (*field)(Scene&);
+  bool (*is_on)(const Scene&);
+};
+// Every switch, in NIMBUS_SWITCHES order (the thesis's optimisations first, in its order).
+const std::vector<SceneSwitch>& scene_switches();
+
+// Debug view names in NIMBUS_VIEW_* order (a name's position is its value): for --debug-view
+// ("base-noise") and for menus ("base noise").
+const std::vector<std::string>& debug_view_names();
+const std::vector<std::string>& debug_view_labels();
 
 // Unit vector for a compass heading (0 = north = -z, 90 = east = +x) and an elevation.
 glm::vec3 compass_direction(float azimuth_deg, float elevation_deg);

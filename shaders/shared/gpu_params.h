@@ -2,8 +2,11 @@
 // uploaded to a shader. GLSL includes this file directly; C++ includes it and checks every size
 // and offset with static_assert, so a reordered member fails the build instead of the picture.
 //
-// Layout rules: push constants use std430 and uniform buffers std140. Only vec4, vec2, float,
-// int and uint appear, vec4s first, then vec2s, then scalars, so both rules give the C++ layout.
+// Layout rules: push constants use std430 and uniform buffers std140. The push-constant structs
+// hold only vec4, vec2, float and uint, vec4s first, then vec2s, then scalars, so both rules give
+// the C++ layout. FrameParams (a uniform buffer) is made of named blocks, one per concern, each a
+// NIMBUS_BLOCK (16-byte aligned in C++, as std140 aligns a struct) of 16-byte rows: a vec3 and a
+// float, a vec4, two vec2s or four scalars. Every field's offset is asserted below.
 #ifndef NIMBUS_GPU_PARAMS_H
 #define NIMBUS_GPU_PARAMS_H
 
@@ -12,16 +15,65 @@
 #include <cstdint>
 
 #include <glm/glm.hpp>
-namespace nimbus::gpu {
-using vec2 = glm::vec2;
-using vec4 = glm::vec4;
-using uint = uint32_t;
 #define NIMBUS_SIZE(T, bytes) static_assert(sizeof(T) == (bytes), #T " size differs from GLSL");
 #define NIMBUS_OFFSET(T, member, bytes) \
   static_assert(offsetof(T, member) == (bytes), #T "." #member " offset differs from GLSL");
+#define NIMBUS_BLOCK(name) struct alignas(16) name
+#define NIMBUS_UINT_CONSTANT(name, value) inline constexpr uint32_t name = value;
 #else
 #define NIMBUS_SIZE(T, bytes)
 #define NIMBUS_OFFSET(T, member, bytes)
+#define NIMBUS_BLOCK(name) struct name
+#define NIMBUS_UINT_CONSTANT(name, value) const uint name = value;
+#endif
+
+// ---- lists shared by the shaders and the program ---------------------------------------------
+// Each list is written once, here; the constants below and the C++ tables (the scene switches
+// and debug view names, renderer/frame_params.h) are generated from it.
+
+// Switches the shaders read from FrameParams.flags, one row each:
+//   X(NAME, group, key, bit, "benchmark row")
+// NIMBUS_OPT_NAME is the flag; the scene switch `group.key` sets it. A row with a benchmark name
+// is one of the thesis's optimisations: `nimbus bench` measures each alone, in this order, then
+// all but temporal reprojection, then all.   [7.1-7.4, 8.2]
+// clang-format off
+#define NIMBUS_SWITCHES(X) \
+  X(CHEAP_SAMPLING, optimise, cheap_sampling, 8u, "cheap sampling") \
+  X(CHEAP_LIGHTING, optimise, cheap_lighting, 16u, "cheap lighting") \
+  X(TEMPORAL, temporal, enabled, 64u, "temporal reprojection") \
+  X(ADAPTIVE_STEPS, optimise, adaptive_steps, 2u, "adaptive steps") \
+  X(EARLY_TERMINATION, optimise, early_termination, 1u, "early termination") \
+  X(EMPTY_SPACE_SKIPPING, optimise, empty_space_skipping, 4u, "empty-space skipping") \
+  X(JITTER, march, jitter, 32u, "") \
+  X(GOD_RAYS, god_rays, enabled, 128u, "")
+
+// Debug views (FrameParams.debug_view, CompositeParams.debug_view): X(NAME, name, value), the
+// values 0, 1, 2, ... in order. NIMBUS_VIEW_NAME is the value; `--debug-view` takes the name
+// with '-' for '_' (base-noise), the demo shows it with spaces.
+#define NIMBUS_DEBUG_VIEWS(X) \
+  X(NONE, none, 0u) \
+  X(BASE_NOISE, base_noise, 1u) \
+  X(DETAIL_NOISE, detail_noise, 2u) \
+  X(WEATHER, weather, 3u) \
+  X(DENSITY, density, 4u) \
+  X(TRANSMITTANCE, transmittance, 5u) \
+  X(STEPS, steps, 6u) \
+  X(LIGHT_DENSITY, light_density, 7u)
+// clang-format on
+
+#define NIMBUS_SWITCH_CONSTANT(NAME, group, key, bit, bench) NIMBUS_UINT_CONSTANT(NIMBUS_OPT_##NAME, bit)
+#define NIMBUS_VIEW_CONSTANT(NAME, name, value) NIMBUS_UINT_CONSTANT(NIMBUS_VIEW_##NAME, value)
+NIMBUS_SWITCHES(NIMBUS_SWITCH_CONSTANT)
+NIMBUS_DEBUG_VIEWS(NIMBUS_VIEW_CONSTANT)
+#undef NIMBUS_VIEW_CONSTANT
+#undef NIMBUS_SWITCH_CONSTANT
+
+#ifdef __cplusplus
+namespace nimbus::gpu {
+using vec2 = glm::vec2;
+using vec3 = glm::vec3;
+using vec4 = glm::vec4;
+using uint = uint32_t;
 #endif
 
 // Workgroup size of every 2D image pass.
@@ -56,80 +108,263 @@ struct WeatherParams {
 NIMBUS_SIZE(WeatherParams, 32)
 
 // ---- frame parameters (uniform buffer, std140) ---------------------------------------------
+// Everything the sky, cloud, reprojection and god-ray passes read, in named blocks. Units:
+// metres; world frame x east, y up, z south; the camera stands above (0, 0) at its altitude; the
+// earth's centre is (0, -R, 0).
 
-// Optimisation switches (FrameParams.flags), all on by default.   [7.1-7.4]
-#define NIMBUS_OPT_EARLY_TERMINATION 1u
-#define NIMBUS_OPT_ADAPTIVE_STEPS 2u
-#define NIMBUS_OPT_EMPTY_SPACE_SKIPPING 4u
-#define NIMBUS_OPT_CHEAP_SAMPLING 8u
-#define NIMBUS_OPT_CHEAP_LIGHTING 16u
-#define NIMBUS_OPT_JITTER 32u
-#define NIMBUS_OPT_TEMPORAL 64u  // quarter-resolution trace + reprojection   [8.2]
-#define NIMBUS_OPT_GOD_RAYS 128u
+// A camera: position and view basis. The previous frame's camera is one too.
+NIMBUS_BLOCK(CameraBlock) {
+  vec3 position;         // world position (m)
+  float altitude_m;      // height above the ground
+  vec3 right;            // unit
+  float tan_half_fov_x;  // tan(fov_y / 2) * aspect
+  vec3 up;               // unit
+  float tan_half_fov_y;  // tan(fov_y / 2)
+  vec3 forward;          // unit
+  float pad0;
+};
+NIMBUS_SIZE(CameraBlock, 64)
+NIMBUS_OFFSET(CameraBlock, position, 0)
+NIMBUS_OFFSET(CameraBlock, altitude_m, 12)
+NIMBUS_OFFSET(CameraBlock, right, 16)
+NIMBUS_OFFSET(CameraBlock, tan_half_fov_x, 28)
+NIMBUS_OFFSET(CameraBlock, up, 32)
+NIMBUS_OFFSET(CameraBlock, tan_half_fov_y, 44)
+NIMBUS_OFFSET(CameraBlock, forward, 48)
+NIMBUS_OFFSET(CameraBlock, pad0, 60)
 
-// Debug views (FrameParams.debug_view / CompositeParams.debug_view).
-#define NIMBUS_VIEW_NONE 0u
-#define NIMBUS_VIEW_BASE_NOISE 1u
-#define NIMBUS_VIEW_DETAIL_NOISE 2u
-#define NIMBUS_VIEW_WEATHER 3u
-#define NIMBUS_VIEW_DENSITY 4u
-#define NIMBUS_VIEW_TRANSMITTANCE 5u
-#define NIMBUS_VIEW_STEPS 6u
-#define NIMBUS_VIEW_LIGHT_DENSITY 7u
+// The sun, after the atmosphere.
+NIMBUS_BLOCK(SunBlock) {
+  vec3 direction;         // unit, toward the sun
+  float cos_disc_radius;  // cos of the sun disc's angular radius
+  vec3 radiance;          // sunlight after the atmosphere (reddens at low sun)
+  float pad0;
+};
+NIMBUS_SIZE(SunBlock, 32)
+NIMBUS_OFFSET(SunBlock, direction, 0)
+NIMBUS_OFFSET(SunBlock, cos_disc_radius, 12)
+NIMBUS_OFFSET(SunBlock, radiance, 16)
+NIMBUS_OFFSET(SunBlock, pad0, 28)
 
-// Everything the sky, cloud and composite passes read. Units: metres; world frame x east, y up,
-// z south; the camera stands above (0, 0) at its altitude; the earth's centre is (0, -R, 0).
-struct FrameParams {
-  vec4 camera_position;  // xyz; w: altitude above ground
-  vec4 camera_right;     // xyz; w: tan(fov_y / 2) * aspect
-  vec4 camera_up;        // xyz; w: tan(fov_y / 2)
-  vec4 camera_forward;   // xyz; w: unused
-  vec4 sun_direction;    // xyz toward the sun; w: cos of the sun disc's angular radius
-  vec4 sun_radiance;     // rgb: sunlight after the atmosphere (reddens at low sun)
-  vec4 ambient_top;      // rgb: sky light on cloud tops (zenith sky)
-  vec4 ambient_bottom;   // rgb: light on cloud bases (horizon sky and ground bounce)
-  vec4 shell;            // x bottom, y top (m above ground), z max march distance, w haze distance
-  vec4 wind;             // xy: cloud offset (x, z) at this time; z: skew at the top; w: updraft
-  vec4 wind_direction;   // xy: unit (x, z) downwind; zw: unused
-  vec4 cloud;            // x coverage scale, y density scale, z extinction per metre, w erosion
-  vec4 light;            // x HG g, y silver intensity, z silver spread, w powder strength
-  vec4 light2;           // x ambient strength, y precipitation absorption, z light cone (m),
-                         // w multiple-scattering strength
-  vec4 noise_scale;      // 1 / period (m) of: x base, y detail, z weather map, w curl
-  vec4 noise2;           // x curl strength (m), y cirrus altitude, z cirrus coverage, w 1 / cirrus period
-  vec4 march;            // x min steps, y max steps, z horizon ray length (m), w: unused
-  vec4 ground;           // rgb: ground / ocean albedo; w: unused
-  // The previous frame's camera and wind, kept from when that frame was rendered (not
-  // recomputed), for reprojection.
-  vec4 prev_camera_position;
-  vec4 prev_camera_right;
-  vec4 prev_camera_up;
-  vec4 prev_camera_forward;
-  vec4 prev_wind;        // xy: the previous frame's cloud offset
-  vec4 temporal;         // x: history blend of a traced pixel, y: clip box size (sigmas),
-                         // z: 1 when history exists, w: unused
-  vec4 god_rays;         // x strength, y decay per sample, z samples, w: sun on screen (0/1)
-  vec4 sun_screen;       // xy: the sun's position in uv; zw: unused
-  vec2 jitter;           // x: ray-start offset in steps, [0, 1); y: unused
-  uint flags;            // NIMBUS_OPT_* bits
-  uint debug_view;       // NIMBUS_VIEW_*
-  uint width;            // full-resolution output
-  uint height;
-  uint frame;
+// Sky light from the same sky model, and the ground below the horizon.
+NIMBUS_BLOCK(SkyBlock) {
+  vec3 ambient_top;  // sky light on cloud tops (zenith sky)
+  float pad0;
+  vec3 ambient_bottom;  // light on cloud bases (horizon sky and ground bounce)
+  float pad1;
+  vec3 ground;  // ground / ocean albedo per channel
+  float pad2;
+};
+NIMBUS_SIZE(SkyBlock, 48)
+NIMBUS_OFFSET(SkyBlock, ambient_top, 0)
+NIMBUS_OFFSET(SkyBlock, pad0, 12)
+NIMBUS_OFFSET(SkyBlock, ambient_bottom, 16)
+NIMBUS_OFFSET(SkyBlock, pad1, 28)
+NIMBUS_OFFSET(SkyBlock, ground, 32)
+NIMBUS_OFFSET(SkyBlock, pad2, 44)
+
+// The cloud layer.   [5.1-5.5]
+NIMBUS_BLOCK(CloudBlock) {
+  float bottom_m;          // shell bottom above the ground
+  float top_m;             // shell top above the ground
+  float coverage;          // scales the weather map's coverage, [0, 2]
+  float density;           // scales the density, [0, 10]
+  float extinction_per_m;  // extinction at density 1
+  float erosion;           // how much detail noise erodes the edges, [0, 1]
+  float pad0;
+  float pad1;
+};
+NIMBUS_SIZE(CloudBlock, 32)
+NIMBUS_OFFSET(CloudBlock, bottom_m, 0)
+NIMBUS_OFFSET(CloudBlock, top_m, 4)
+NIMBUS_OFFSET(CloudBlock, coverage, 8)
+NIMBUS_OFFSET(CloudBlock, density, 12)
+NIMBUS_OFFSET(CloudBlock, extinction_per_m, 16)
+NIMBUS_OFFSET(CloudBlock, erosion, 20)
+NIMBUS_OFFSET(CloudBlock, pad0, 24)
+NIMBUS_OFFSET(CloudBlock, pad1, 28)
+
+// Wind: where it has carried the clouds at this frame's time, and at the previous frame's.   [6.5]
+NIMBUS_BLOCK(WindBlock) {
+  vec2 offset_m;       // cloud offset (x, z) at this time
+  vec2 direction;      // unit (x, z) downwind
+  float skew_m;        // how far tops lean downwind of their bases
+  float rise_m;        // how far the updraft has lifted the noise by this time
+  vec2 prev_offset_m;  // the previous frame's cloud offset, kept from when it was rendered
+};
+NIMBUS_SIZE(WindBlock, 32)
+NIMBUS_OFFSET(WindBlock, offset_m, 0)
+NIMBUS_OFFSET(WindBlock, direction, 8)
+NIMBUS_OFFSET(WindBlock, skew_m, 16)
+NIMBUS_OFFSET(WindBlock, rise_m, 20)
+NIMBUS_OFFSET(WindBlock, prev_offset_m, 24)
+
+// The baked noise volumes: texture coordinates per metre (1 / period).   [5.2]
+NIMBUS_BLOCK(NoiseBlock) {
+  float base_frequency;    // 1 / base volume period (1/m)
+  float detail_frequency;  // 1 / detail volume period (1/m)
+  float curl_frequency;    // 1 / curl noise period (1/m)
+  float curl_strength_m;   // how far curl noise pushes detail samples
+};
+NIMBUS_SIZE(NoiseBlock, 16)
+NIMBUS_OFFSET(NoiseBlock, base_frequency, 0)
+NIMBUS_OFFSET(NoiseBlock, detail_frequency, 4)
+NIMBUS_OFFSET(NoiseBlock, curl_frequency, 8)
+NIMBUS_OFFSET(NoiseBlock, curl_strength_m, 12)
+
+// The weather map.   [5.3]
+NIMBUS_BLOCK(WeatherBlock) {
+  float frequency;  // 1 / weather map period (1/m)
+  float pad0;
+  float pad1;
+  float pad2;
+};
+NIMBUS_SIZE(WeatherBlock, 16)
+NIMBUS_OFFSET(WeatherBlock, frequency, 0)
+NIMBUS_OFFSET(WeatherBlock, pad0, 4)
+NIMBUS_OFFSET(WeatherBlock, pad1, 8)
+NIMBUS_OFFSET(WeatherBlock, pad2, 12)
+
+// The high cirrus layer.   [5.4]
+NIMBUS_BLOCK(CirrusBlock) {
+  float altitude_m;  // height of the layer above the ground
+  float coverage;    // [0, 1]; 0: no cirrus
+  float frequency;   // 1 / cirrus texture period (1/m)
+  float pad0;
+};
+NIMBUS_SIZE(CirrusBlock, 16)
+NIMBUS_OFFSET(CirrusBlock, altitude_m, 0)
+NIMBUS_OFFSET(CirrusBlock, coverage, 4)
+NIMBUS_OFFSET(CirrusBlock, frequency, 8)
+NIMBUS_OFFSET(CirrusBlock, pad0, 12)
+
+// Cloud lighting.   [6.6-6.7]
+NIMBUS_BLOCK(LightBlock) {
+  float eccentricity;              // Henyey-Greenstein g of the main lobe
+  float silver_intensity;          // strength of the silver-lining lobe
+  float silver_spread;             // width of the silver-lining lobe
+  float powder;                    // strength of the powder darkening
+  float ambient;                   // scale of the sky light on the clouds
+  float precipitation_absorption;  // extra absorption per unit precipitation
+  float cone_length_m;             // length of the light cone toward the sun
+  float multiple_scattering;       // strength of the isotropic multiple-scattering lobe
+};
+NIMBUS_SIZE(LightBlock, 32)
+NIMBUS_OFFSET(LightBlock, eccentricity, 0)
+NIMBUS_OFFSET(LightBlock, silver_intensity, 4)
+NIMBUS_OFFSET(LightBlock, silver_spread, 8)
+NIMBUS_OFFSET(LightBlock, powder, 12)
+NIMBUS_OFFSET(LightBlock, ambient, 16)
+NIMBUS_OFFSET(LightBlock, precipitation_absorption, 20)
+NIMBUS_OFFSET(LightBlock, cone_length_m, 24)
+NIMBUS_OFFSET(LightBlock, multiple_scattering, 28)
+
+// The ray march.   [6.3, 7.2, 8.3]
+NIMBUS_BLOCK(MarchBlock) {
+  float min_steps;         // steps of the shortest (zenith) rays
+  float max_steps;         // steps of the longest (horizon) rays
+  float horizon_length_m;  // shell length along a horizontal ray: adaptive steps' reference
+  float max_distance_m;    // rays stop marching after this distance
+  float haze_m;            // distance at which clouds fade 63% into the sky
+  float jitter;            // this frame's ray-start offset in steps, [0, 1)
+  float pad0;
+  float pad1;
+};
+NIMBUS_SIZE(MarchBlock, 32)
+NIMBUS_OFFSET(MarchBlock, min_steps, 0)
+NIMBUS_OFFSET(MarchBlock, max_steps, 4)
+NIMBUS_OFFSET(MarchBlock, horizon_length_m, 8)
+NIMBUS_OFFSET(MarchBlock, max_distance_m, 12)
+NIMBUS_OFFSET(MarchBlock, haze_m, 16)
+NIMBUS_OFFSET(MarchBlock, jitter, 20)
+NIMBUS_OFFSET(MarchBlock, pad0, 24)
+NIMBUS_OFFSET(MarchBlock, pad1, 28)
+
+// The temporal pipeline: which pixels are traced and how they join the history.   [8.2]
+NIMBUS_BLOCK(TemporalBlock) {
+  float blend;           // weight of this frame's sample in a traced pixel's running mean
+  float clip_sigma;      // history is clipped to the mean +- this many deviations
+  float has_history;     // 1 when the previous frame's result exists, else 0
   uint trace_scale;      // 1: every pixel traced; 2: one pixel of each 2x2 block
   uint trace_offset_x;   // the block's pixel traced this frame, rotating over 4 frames
   uint trace_offset_y;
   uint pad0;
   uint pad1;
 };
-NIMBUS_SIZE(FrameParams, 464)
-NIMBUS_OFFSET(FrameParams, ground, 272)
-NIMBUS_OFFSET(FrameParams, prev_camera_position, 288)
-NIMBUS_OFFSET(FrameParams, sun_screen, 400)
-NIMBUS_OFFSET(FrameParams, jitter, 416)
-NIMBUS_OFFSET(FrameParams, flags, 424)
-NIMBUS_OFFSET(FrameParams, frame, 440)
-NIMBUS_OFFSET(FrameParams, trace_offset_y, 452)
+NIMBUS_SIZE(TemporalBlock, 32)
+NIMBUS_OFFSET(TemporalBlock, blend, 0)
+NIMBUS_OFFSET(TemporalBlock, clip_sigma, 4)
+NIMBUS_OFFSET(TemporalBlock, has_history, 8)
+NIMBUS_OFFSET(TemporalBlock, trace_scale, 12)
+NIMBUS_OFFSET(TemporalBlock, trace_offset_x, 16)
+NIMBUS_OFFSET(TemporalBlock, trace_offset_y, 20)
+NIMBUS_OFFSET(TemporalBlock, pad0, 24)
+NIMBUS_OFFSET(TemporalBlock, pad1, 28)
+
+// Crepuscular rays.   [3.2.2]
+NIMBUS_BLOCK(GodRaysBlock) {
+  float strength;  // brightness of the rays
+  float decay;     // fall-off per sample
+  float samples;   // samples per pixel toward the sun (whole)
+  float visible;   // 1 when the rays are on and the sun is in front of the camera, else 0
+  vec2 sun_uv;     // the sun's position on screen, in uv
+  float pad0;
+  float pad1;
+};
+NIMBUS_SIZE(GodRaysBlock, 32)
+NIMBUS_OFFSET(GodRaysBlock, strength, 0)
+NIMBUS_OFFSET(GodRaysBlock, decay, 4)
+NIMBUS_OFFSET(GodRaysBlock, samples, 8)
+NIMBUS_OFFSET(GodRaysBlock, visible, 12)
+NIMBUS_OFFSET(GodRaysBlock, sun_uv, 16)
+NIMBUS_OFFSET(GodRaysBlock, pad0, 24)
+NIMBUS_OFFSET(GodRaysBlock, pad1, 28)
+
+struct FrameParams {
+  CameraBlock camera;
+  CameraBlock prev_camera;  // kept from when the previous frame was rendered, for reprojection
+  SunBlock sun;
+  SkyBlock sky;
+  CloudBlock clouds;
+  WindBlock wind;
+  NoiseBlock noise;
+  WeatherBlock weather;
+  CirrusBlock cirrus;
+  LightBlock light;
+  MarchBlock march;
+  TemporalBlock temporal;
+  GodRaysBlock god_rays;
+  uint flags;       // NIMBUS_OPT_* bits
+  uint debug_view;  // NIMBUS_VIEW_*
+  uint width;       // full-resolution output
+  uint height;
+  uint frame;
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+NIMBUS_SIZE(FrameParams, 480)
+NIMBUS_OFFSET(FrameParams, camera, 0)
+NIMBUS_OFFSET(FrameParams, prev_camera, 64)
+NIMBUS_OFFSET(FrameParams, sun, 128)
+NIMBUS_OFFSET(FrameParams, sky, 160)
+NIMBUS_OFFSET(FrameParams, clouds, 208)
+NIMBUS_OFFSET(FrameParams, wind, 240)
+NIMBUS_OFFSET(FrameParams, noise, 272)
+NIMBUS_OFFSET(FrameParams, weather, 288)
+NIMBUS_OFFSET(FrameParams, cirrus, 304)
+NIMBUS_OFFSET(FrameParams, light, 320)
+NIMBUS_OFFSET(FrameParams, march, 352)
+NIMBUS_OFFSET(FrameParams, temporal, 384)
+NIMBUS_OFFSET(FrameParams, god_rays, 416)
+NIMBUS_OFFSET(FrameParams, flags, 448)
+NIMBUS_OFFSET(FrameParams, debug_view, 452)
+NIMBUS_OFFSET(FrameParams, width, 456)
+NIMBUS_OFFSET(FrameParams, height, 460)
+NIMBUS_OFFSET(FrameParams, frame, 464)
+NIMBUS_OFFSET(FrameParams, pad0, 468)
+NIMBUS_OFFSET(FrameParams, pad1, 472)
+NIMBUS_OFFSET(FrameParams, pad2, 476)
 
 // Work counted by the cloud pass (storage buffer), to check what each optimisation saves.
 struct CloudCounters {
