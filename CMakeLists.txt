@@ -83,6 +83,7 @@ add_library(nimbus_engine STATIC
   passes/readback_pass.cpp
   passes/present_pass.cpp
   engine/window/window.cpp
+  engine/ui/scene_panel.cpp
   engine/ui/ui_layer.cpp)
 target_include_directories(nimbus_engine PUBLIC
   ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)

@@ -2,9 +2,9 @@
 // Cloud trace: march each camera ray through the cloud shell, front to back, with the Nubis
 // density and lighting model. Output: rgb = in-scattered light (premultiplied), a = 1 -
 // transmittance, and the transmittance-weighted distance of the cloud (for reprojection).
-// With f.temporal.trace_scale = 2 it traces one pixel of every 2x2 block into a quarter-size image, the
-// pixel given by f.temporal.trace_offset (rotating over 4 frames)   [8.2]. Each optimisation of the thesis
-// is a switch in f.flags; with all of them off the picture is the same, only slower.
+// With f.temporal.trace_scale = 2 it traces one pixel of every 2x2 block into a quarter-size
+// image, the pixel given by f.temporal.trace_offset_x/y (rotating over 4 frames)   [8.2]. Each
+// optimisation of the thesis is a switch in f.flags; with all of them off the picture is the same, only slower.
 // [6.3-6.7, 7.1-7.4]
 #include "shared/gpu_params.h"
 
@@ -94,9 +94,11 @@ float light_density(vec3 world) {
 
 void main() {
   uvec2 cell = gl_GlobalInvocationID.xy;
-  uvec2 trace_size = (uvec2(f.width, f.height) + f.temporal.trace_scale - 1u) / f.temporal.trace_scale;
+  uvec2 trace_size =
+      (uvec2(f.width, f.height) + f.temporal.trace_scale - 1u) / f.temporal.trace_scale;
   if (cell.x >= trace_size.x || cell.y >= trace_size.y) return;
-  uvec2 pixel = min(cell * f.temporal.trace_scale + uvec2(f.temporal.trace_offset_x, f.temporal.trace_offset_y),
+  uvec2 pixel = min(cell * f.temporal.trace_scale +
+                        uvec2(f.temporal.trace_offset_x, f.temporal.trace_offset_y),
                     uvec2(f.width, f.height) - 1u);
   vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(f.width, f.height));
   vec3 origin = f.camera.position;
@@ -110,7 +112,8 @@ void main() {
     float length_m = span.y - span.x;
     // Adaptive steps: horizon rays are longest and get the most steps.   [7.2]
     float steps = enabled(NIMBUS_OPT_ADAPTIVE_STEPS)
-                      ? mix(f.march.min_steps, f.march.max_steps, saturate(length_m / f.march.horizon_length_m))
+                      ? mix(f.march.min_steps, f.march.max_steps,
+                            saturate(length_m / f.march.horizon_length_m))
                       : f.march.max_steps;
     float dt = length_m / steps;
     // Start inside the first step: per-pixel dither plus the frame's Halton jitter.   [8.3]
@@ -119,7 +122,8 @@ void main() {
     float t = span.x + offset * dt;
 
     float cos_theta = dot(dir, f.sun.direction);
-    float phase = cloud_phase(cos_theta, f.light.eccentricity, f.light.silver_intensity, f.light.silver_spread);
+    float phase = cloud_phase(cos_theta, f.light.eccentricity, f.light.silver_intensity,
+                              f.light.silver_spread);
     float sigma = f.clouds.extinction_per_m;
     bool in_cloud = !enabled(NIMBUS_OPT_EMPTY_SPACE_SKIPPING);
     int empty_run = 0;
@@ -144,13 +148,16 @@ void main() {
       float density = density_at(s, 0.0);
       bool light_here = density > 0.0 || !enabled(NIMBUS_OPT_CHEAP_LIGHTING);
       float tau_light = 0.0;
-      if (light_here) tau_light = light_density(world) * sigma * (1.0 + s.weather.g * f.light.precipitation_absorption);
+      if (light_here)
+        tau_light =
+            light_density(world) * sigma * (1.0 + s.weather.g * f.light.precipitation_absorption);
       if (density > 0.0) {
         empty_run = 0;
         float sigma_t = sigma * density;
         // Precipitation absorbs more: rain clouds are darker.   [5.6]
         float absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
-        float energy = light_attenuation(tau_light, cos_theta) * powder(tau_light, f.light.powder) * phase;
+        float energy =
+            light_attenuation(tau_light, cos_theta) * powder(tau_light, f.light.powder) * phase;
         // Light scattered many times inside the cloud comes out nearly isotropically; without it a
         // cloud lit from behind the viewer would only see HG's weak back lobe.
         energy += f.light.multiple_scattering * multiple_scattering(tau_light);

@@ -66,10 +66,12 @@ void main() {
     if (depth <= 0.0) depth = far_depth;
     if (depth <= 0.0) {
       vec2 span = shell_interval(f.camera.altitude_m, dir.y, f.clouds.bottom_m, f.clouds.top_m);
-      depth = span.y > span.x ? mix(span.x, min(span.y, span.x + f.march.max_distance_m), 0.3) : 1e5;
+      depth =
+          span.y > span.x ? mix(span.x, min(span.y, span.x + f.march.max_distance_m), 0.3) : 1e5;
     }
     vec3 world = f.camera.position + dir * depth;
-    world.xz -= f.wind.offset_m - f.wind.prev_offset_m;  // the wind carried the cloud here since last frame
+    // The wind carried the cloud here since last frame.
+    world.xz -= f.wind.offset_m - f.wind.prev_offset_m;
     vec3 prev = previous_uv(world);
     if (prev.z > 0.0 && all(greaterThanEqual(prev.xy, vec2(0.0))) && all(lessThanEqual(prev.xy, vec2(1.0)))) {
       // How far this pixel's content moved since last frame, in pixels. Moving content gets a

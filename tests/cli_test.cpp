@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace {
 namespace fs = std::filesystem;
@@ -153,7 +154,31 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"missing_weather_image", "render --scene WEATHER_JSON --out OUT",
                  "cannot open weather image"},
         BadInput{"bake_noise_missing_folder", "bake-noise --out /nonexistent-folder",
-                 "output folder '/nonexistent-folder' does not exist"}),
+                 "output folder '/nonexistent-folder' does not exist"},
+        BadInput{"set_unknown_key", "render --set clouds.nope=1 --out OUT",
+                 "nimbus: --set: unknown key 'clouds.nope'"},
+        BadInput{"set_out_of_range", "render --set clouds.coverage=3 --out OUT",
+                 "nimbus: --set: key 'clouds.coverage' = 3 is outside [0, 2] (x)"},
+        BadInput{"set_not_a_number", "render --set clouds.coverage=lots --out OUT",
+                 "nimbus: --set: key 'clouds.coverage' must be a number, not string"},
+        BadInput{"set_not_a_switch", "render --set temporal.enabled=yes --out OUT",
+                 "nimbus: --set: key 'temporal.enabled' must be true or false, not string"},
+        BadInput{"set_not_whole", "render --set march.max_steps=64.5 --out OUT",
+                 "nimbus: --set: key 'march.max_steps' must be a whole number, not 64.5"},
+        BadInput{"set_two_keys_disagree", "render --set clouds.bottom_km=5 --out OUT",
+                 "nimbus: --set: clouds.top_km (4.5) must be at least 0.2 above clouds.bottom_km"},
+        BadInput{"set_without_value", "render --set clouds.coverage --out OUT",
+                 "nimbus: --set: 'clouds.coverage' is not KEY=VALUE"},
+        BadInput{"set_after_file", "render --scene BAD_JSON --set sun.elevation_deg=5 --out OUT",
+                 "'sun.elevation_deg' = 500 is outside [-10, 90]"},
+        BadInput{"profile_set", "profile --set path.frame_s=0 --csv OUT.csv",
+                 "nimbus: --set: key 'path.frame_s' = 0 is outside [0.001, 60] (s)"},
+        BadInput{"demo_set", "demo --set sun.elevaton_deg=5",
+                 "nimbus: --set: unknown key 'sun.elevaton_deg'"},
+        BadInput{"bench_set", "bench --set god_rays.strength=9 --out-dir /tmp",
+                 "nimbus: --set: key 'god_rays.strength' = 9 is outside [0, 4] (x)"},
+        BadInput{"bench_set_matrix_switch", "bench --set optimise.cheap_sampling=false",
+                 "nimbus: --set: key 'optimise.cheap_sampling' is set by every benchmark"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
 TEST(Cli, PercentPatternWritesEveryFrameOfASequence) {
@@ -169,6 +194,67 @@ TEST(Cli, PercentPatternWritesEveryFrameOfASequence) {
   CommandResult bad = nimbus("render --out " + (dir / "frame_%s.png").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("may hold one %d"), std::string::npos) << bad.output;
+}
+
+// Outside out_dir(), whose contents CliBadInput checks while other tests may run.
+fs::path set_dir() {
+  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "cli-set";
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string file_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// `--set` is the key in the scene file: the same picture, byte for byte.
+TEST(Cli, SetRendersExactlyWhatTheSceneFileRenders) {
+  // The default scene (cumulus) with clouds.coverage = 0.3, as a file.
+  std::string cumulus = file_bytes(fs::path(NIMBUS_SOURCE_DIR) / "scenes/cumulus.json");
+  const size_t end = cumulus.rfind('}');
+  ASSERT_NE(end, std::string::npos);
+  fs::path scene = set_dir() / "coverage.json";
+  std::ofstream(scene) << cumulus.substr(0, end) << R"(, "clouds": {"coverage": 0.3}})";
+  fs::path from_file = set_dir() / "file.exr", from_set = set_dir() / "set.exr",
+           plain = set_dir() / "plain.exr";
+  const std::string common = "render --validation --width 48 --height 27 --frames 3 ";
+  CommandResult a = nimbus(common + "--scene " + scene.string() + " --out " + from_file.string());
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  CommandResult b = nimbus(common + "--set clouds.coverage=0.3 --out " + from_set.string());
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  CommandResult c = nimbus(common + "--out " + plain.string());
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const std::string set_bytes = file_bytes(from_set);
+  EXPECT_FALSE(set_bytes.empty());
+  EXPECT_TRUE(set_bytes == file_bytes(from_file)) << "--set and the scene file differ";
+  EXPECT_FALSE(set_bytes == file_bytes(plain)) << "--set clouds.coverage changed nothing";
+  for (const fs::path& p : {scene, from_file, from_set, plain}) fs::remove(p);
+}
+
+// The file error and the --set error are one message, from a different origin.
+TEST(Cli, SetErrorIsTheSceneFileError) {
+  fs::path scene = set_dir() / "steep.json", png = set_dir() / "never.png";
+  std::ofstream(scene) << R"({"camera": {"pitch_deg": 95}})";
+  CommandResult file = nimbus("render --scene " + scene.string() + " --out " + png.string());
+  CommandResult set = nimbus("render --set camera.pitch_deg=95 --out " + png.string());
+  EXPECT_FALSE(fs::exists(png));
+  fs::remove(scene);
+  EXPECT_EQ(file.exit_code, 2);
+  EXPECT_EQ(set.exit_code, 2);
+  EXPECT_EQ(file.output, "nimbus: " + scene.string() +
+                             ": key 'camera.pitch_deg' = 95 is outside [-89, 89] (degrees)\n");
+  EXPECT_EQ(set.output,
+            "nimbus: --set: key 'camera.pitch_deg' = 95 is outside [-89, 89] "
+            "(degrees)\n");
+}
+
+TEST(Cli, UnknownCommandListsEveryCommand) {
+  CommandResult r = nimbus("frobnicate");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "nimbus: unknown command 'frobnicate'; commands: render, profile, bench, demo, "
+            "bake-noise, devices, scene-keys\n");
 }
 
 TEST(Cli, HelpExitsZero) {

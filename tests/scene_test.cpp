@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <set>
 
 #include "io/scene.h"
 
@@ -117,11 +119,102 @@ TEST(Scene, KeyTableRendersAsMarkdown) {
   for (const SceneKey& k : scene_keys()) EXPECT_NE(md.find("`" + k.key + "`"), std::string::npos);
 }
 
-TEST(Scene, DocsScenesPageHasTheCurrentKeyTable) {
+TEST(Scene, DocsScenesPageEndsWithTheCurrentKeyTable) {
   std::ifstream in(NIMBUS_SOURCE_DIR "/docs/scenes.md");
   std::string page((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_NE(page.find(scene_keys_markdown()), std::string::npos)
+  const size_t table = page.find("| key |");
+  ASSERT_NE(table, std::string::npos) << "docs/scenes.md has no key table";
+  EXPECT_EQ(page.substr(table), scene_keys_markdown())
       << "docs/scenes.md is out of date: regenerate its table with `nimbus scene-keys`";
+}
+
+TEST(SceneTable, EveryKeyHasALabelAMeaningAndAKnownGroup) {
+  std::set<std::string> groups, keys;
+  for (const SceneKeyGroup& g : scene_key_groups()) {
+    EXPECT_FALSE(g.title.empty()) << g.name;
+    EXPECT_TRUE(groups.insert(g.name).second) << "group twice: " << g.name;
+  }
+  std::set<std::string> groups_with_keys;
+  for (const SceneKey& k : scene_keys()) {
+    EXPECT_TRUE(keys.insert(k.key).second) << "key twice: " << k.key;
+    EXPECT_FALSE(k.label.empty()) << k.key;
+    EXPECT_FALSE(k.description.empty()) << k.key;
+    EXPECT_TRUE(groups.count(k.group)) << k.key << " is in no group";
+    groups_with_keys.insert(k.group);
+    // The key's prefix is its group (the one key without a prefix is time_s).
+    const std::string prefix = k.key.substr(0, k.key.find('.'));
+    if (k.key.find('.') != std::string::npos) {
+      EXPECT_EQ(prefix, k.group) << k.key;
+    }
+  }
+  EXPECT_EQ(groups_with_keys, groups) << "a group without keys";
+  EXPECT_TRUE(keys.count("path.frame_s"));
+  EXPECT_TRUE(keys.count("time_s"));
+}
+
+TEST(SceneTable, TooltipGivesMeaningRangeUnitAndDefault) {
+  std::map<std::string, std::string> tooltips;
+  for (const SceneKey& k : scene_keys()) tooltips[k.key] = scene_key_tooltip(k);
+  EXPECT_EQ(tooltips["clouds.coverage"],
+            "scales the weather map's coverage\nclouds.coverage: 0 – 2 x, default 1");
+  EXPECT_EQ(tooltips["march.max_steps"],
+            "steps of the longest (horizon) rays\nmarch.max_steps: 8 – 1024, whole, default 128");
+  EXPECT_EQ(tooltips["march.jitter"],
+            "Halton-jitter the ray start per frame\nmarch.jitter: true / false, default true");
+}
+
+std::string override_error(const std::vector<std::string>& sets) {
+  try {
+    Scene s = default_scene();
+    apply_overrides(s, sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SceneOverrides, SetEqualsTheKeyInAFile) {
+  Scene file = parse_scene(
+      R"({"clouds": {"coverage": 0.3}, "march": {"max_steps": 64, "jitter": false},
+          "path": {"frame_s": 0.1}, "time_s": 12.5})",
+      "t.json");
+  Scene set = scene_defaults();
+  apply_overrides(set, {"clouds.coverage=0.3", "march.max_steps=64", "march.jitter=false",
+                        "path.frame_s=0.1", "time_s=12.5"});
+  EXPECT_EQ(scene_to_json(set), scene_to_json(file));
+  EXPECT_EQ(set.clouds.coverage, 0.3f);
+  EXPECT_FALSE(set.march.jitter);
+}
+
+TEST(SceneOverrides, LaterSettingsWinAndTextNeedsNoQuotes) {
+  Scene s = scene_defaults();
+  apply_overrides(s, {"sun.intensity=3", "sun.intensity=4", "weather.image=\"/maps/a.png\"",
+                      "weather.image=/maps/b.png"});
+  EXPECT_EQ(s.sun.intensity, 4.0f);
+  EXPECT_EQ(s.weather.image, "/maps/b.png");
+  apply_overrides(s, {"weather.image=rel.png"});
+  EXPECT_EQ(std::filesystem::path(s.weather.image), std::filesystem::absolute("rel.png"));
+}
+
+TEST(SceneOverrides, ErrorsAreTheFileErrorsNamingTheKey) {
+  // The same checks and words as a key in a file, from "--set" instead of the file name.
+  for (auto [json, set] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"sun": {"elevation_deg": 120}})", "sun.elevation_deg=120"},
+           {R"({"camera": {"fov_deg": "wide"}})", "camera.fov_deg=wide"},
+           {R"({"optimise": {"cheap_lighting": 1}})", "optimise.cheap_lighting=1"},
+           {R"({"march": {"max_steps": 100.5}})", "march.max_steps=100.5"},
+           {R"({"weather": {"image": 3}})", "weather.image=3"},
+           {R"({"clouds": {"bottom_km": 5}})", "clouds.bottom_km=5"}}) {
+    std::string from_file = error_of(json);
+    ASSERT_EQ(from_file.rfind("test.json: ", 0), 0u) << json;
+    EXPECT_EQ(override_error({set}), "--set: " + from_file.substr(11)) << set;
+  }
+  EXPECT_EQ(override_error({"sun.elevaton_deg=5"}), "--set: unknown key 'sun.elevaton_deg'");
+  EXPECT_EQ(override_error({"sun"}), "--set: 'sun' is not KEY=VALUE (e.g. clouds.coverage=0.3)");
+  EXPECT_EQ(override_error({"=3"}), "--set: '=3' is not KEY=VALUE (e.g. clouds.coverage=0.3)");
+  EXPECT_EQ(override_error({"sun=3"}), "--set: unknown key 'sun'");
+  EXPECT_EQ(override_error({"clouds.coverage="}),
+            "--set: key 'clouds.coverage' must be a number, not string");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/progress.h"
 #include "io/atomic_file.h"
+#include "renderer/frame_params.h"
 #include "renderer/renderer.h"
 #include "timing/capture_files.h"
 #include "vk/context.h"
@@ -20,43 +21,56 @@ namespace nimbus {
 namespace {
 
 struct Config {
-  const char* name;
-  std::function<void(Scene&)> apply;  // on a scene with every optimisation off
+  std::string name;
+  uint32_t flags;  // NIMBUS_OPT_* of the optimisations switched on; the others are off
 };
 
-// The thesis's eight rows, plus empty-space skipping (which the thesis uses inside "all").
+// Generated from the switch table (NIMBUS_SWITCHES): no optimisation, each of the thesis's
+// optimisations alone in its order, all but temporal reprojection, all.
 const std::vector<Config>& configs() {
-  static const std::vector<Config> list = {
-      {"no optimisation", [](Scene&) {}},
-      {"cheap sampling", [](Scene& s) { s.optimise.cheap_sampling = true; }},
-      {"cheap lighting", [](Scene& s) { s.optimise.cheap_lighting = true; }},
-      {"temporal reprojection", [](Scene& s) { s.temporal.enabled = true; }},
-      {"adaptive steps", [](Scene& s) { s.optimise.adaptive_steps = true; }},
-      {"early termination", [](Scene& s) { s.optimise.early_termination = true; }},
-      {"empty-space skipping", [](Scene& s) { s.optimise.empty_space_skipping = true; }},
-      {"all but reprojection",
-       [](Scene& s) {
-         s.optimise = {true, true, true, true, true};
-       }},
-      {"all",
-       [](Scene& s) {
-         s.optimise = {true, true, true, true, true};
-         s.temporal.enabled = true;
-       }},
-  };
+  static const std::vector<Config> list = [] {
+    std::vector<Config> out = {{"no optimisation", 0}};
+    uint32_t all = 0;
+    for (const SceneSwitch& s : scene_switches())
+      if (*s.bench) {
+        out.push_back({s.bench, s.flag});
+        all |= s.flag;
+      }
+    out.push_back({"all but reprojection", all & ~NIMBUS_OPT_TEMPORAL});
+    out.push_back({"all", all});
+    return out;
+  }();
   return list;
 }
 
 const char* const k_views[3] = {"bench-horizon", "bench-40", "bench-90"};
 const char* const k_view_titles[3] = {"horizon", "40° up", "90° up (zenith)"};
 
-Scene configured(const char* view, const Config& config) {
+// A benchmark view with the --set overrides, then the configuration's switches.
+Scene configured(const char* view, const Config& config, const std::vector<std::string>& sets) {
   Scene s = embedded_scene(view);
-  s.optimise = {false, false, false, false, false};
-  s.temporal.enabled = false;
+  apply_overrides(s, sets);
+  for (const SceneSwitch& sw : scene_switches())
+    if (*sw.bench) sw.field(s) = (config.flags & sw.flag) != 0;
   s.god_rays.enabled = false;  // not part of the thesis's measurement
-  config.apply(s);
   return s;
+}
+
+// The keys the matrix sets itself cannot be --set; everything else is checked as in a scene.
+void check_overrides(const std::vector<std::string>& sets) {
+  for (const std::string& item : sets) {
+    const std::string key = item.substr(0, item.find('='));
+    bool fixed = key == "god_rays.enabled";
+    for (const SceneSwitch& sw : scene_switches()) fixed = fixed || (*sw.bench && key == sw.key);
+    if (fixed)
+      throw InputError("--set: key '" + key +
+                       "' is set by every benchmark configuration; it cannot be overridden");
+  }
+  try {
+    configured(k_views[0], configs()[0], sets);
+  } catch (const SceneError& e) {
+    throw InputError(e.what());
+  }
 }
 
 struct Cell {
@@ -138,6 +152,7 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 
 int run_bench(const BenchOptions& options) {
   std::vector<std::pair<uint32_t, uint32_t>> resolutions = parse_resolutions(options.resolutions);
+  check_overrides(options.sets);
   std::error_code ec;
   if (!std::filesystem::is_directory(options.out_dir, ec))
     throw InputError("output folder '" + options.out_dir + "' does not exist");
@@ -155,11 +170,12 @@ int run_bench(const BenchOptions& options) {
   for (uint32_t round = 0; round < options.rounds; ++round)
     for (size_t c = 0; c < configs().size(); ++c)
       for (int v = 0; v < 3; ++v) {
-        ProfileResult r = renderer.profile({.frame = {.scene = configured(k_views[v], configs()[c]),
-                                                      .width = options.width,
-                                                      .height = options.height},
-                                            .frames = options.frames},
-                                           options.warmup);
+        ProfileResult r =
+            renderer.profile({.frame = {.scene = configured(k_views[v], configs()[c], options.sets),
+                                        .width = options.width,
+                                        .height = options.height},
+                              .frames = options.frames},
+                             options.warmup);
         std::vector<double> ms;
         for (const FrameTiming& f : r.frames) ms.push_back(f.gpu_ms);
         double cell_ms = median(ms);
@@ -172,10 +188,12 @@ int run_bench(const BenchOptions& options) {
   // Cost of each pass by resolution, all optimisations on, the 40-degree view.
   std::vector<ProfileResult> by_resolution;
   for (auto [w, h] : resolutions) {
-    by_resolution.push_back(renderer.profile(
-        {.frame = {.scene = configured("bench-40", configs().back()), .width = w, .height = h},
-         .frames = options.frames},
-        options.warmup));
+    by_resolution.push_back(
+        renderer.profile({.frame = {.scene = configured("bench-40", configs().back(), options.sets),
+                                    .width = w,
+                                    .height = h},
+                          .frames = options.frames},
+                         options.warmup));
     progress(++done, total);
   }
 

@@ -43,9 +43,7 @@ struct RenderOptions {
   std::string out = "nimbus.png";
   bool no_aliasing = false;
   bool print_plan = false;
-  bool no_temporal = false;
-  bool no_jitter = false;
-  bool no_god_rays = false;
+  std::vector<std::string> sets;  // --set KEY=VALUE over the scene, in command-line order
 };
 
 struct BakeNoiseOptions {
@@ -62,7 +60,7 @@ struct ProfileOptions {
   uint32_t warmup = 4;
   std::string csv;
   std::string trace;
-  bool no_temporal = false;
+  std::vector<std::string> sets;  // --set KEY=VALUE over the scene, in command-line order
 };
 
 struct BenchOptions {
@@ -74,6 +72,7 @@ struct BenchOptions {
   uint32_t rounds = 2;
   std::string resolutions = "320x180,640x360,1280x720";
   std::string out_dir = "bench";
+  std::vector<std::string> sets;  // --set KEY=VALUE over every benchmark view
 };
 
 struct DemoOptions {
@@ -87,6 +86,7 @@ struct DemoOptions {
   bool no_ui = false;
   std::string resize_at;  // "FRAME:WxH": resize the window at that frame (tests)
   int minimize_at = -1;   // minimise the window at that frame, restore 3 frames later (tests)
+  std::vector<std::string> sets;  // --set KEY=VALUE over the scene, in command-line order
 };
 
 int run_render(const RenderOptions& options);
@@ -94,8 +94,8 @@ int run_demo(const DemoOptions& options);
 int run_profile(const ProfileOptions& options);
 int run_bench(const BenchOptions& options);
 
-// A scene file, or the name of a shipped scene; empty: the default.
-Scene resolve_scene(const std::string& name);
+// A scene file, or the name of a shipped scene (empty: the default), then `--set` overrides.
+Scene resolve_scene(const std::string& name, const std::vector<std::string>& overrides = {});
 // 0, or 3 (with a message) when the validation layer reported anything.
 int exit_status(const Context& context);
 int run_bake_noise(const BakeNoiseOptions& options);

@@ -15,6 +15,7 @@
 #include "renderer/frame_params.h"
 #include "renderer/renderer.h"
 #include "timing/capture_files.h"
+#include "ui/scene_panel.h"
 #include "ui/ui_layer.h"
 #include "vk/context.h"
 #include "window/window.h"
@@ -22,61 +23,12 @@
 namespace nimbus {
 namespace {
 
-// Panels group the scene keys by their first segment.
-const std::vector<std::pair<const char*, std::vector<std::string>>>& panel_groups() {
-  static const std::vector<std::pair<const char*, std::vector<std::string>>> groups = {
-      {"Clouds", {"clouds", "noise", "weather", "wind", "cirrus"}},
-      {"Light", {"sun", "light", "god_rays"}},
-      {"Sky", {"sky", "tonemap", "time_s"}},
-      {"Rendering", {"march", "optimise", "temporal", "camera"}},
-  };
-  return groups;
-}
-
-std::string group_of(const std::string& key) {
-  return key.substr(0, key.find('.'));
-}
-
 // Everything the graph is built from: any change rebuilds it. Camera and time are read every
 // frame instead, so flying keeps the temporal history.
 std::string structure_key(Scene s, uint32_t view) {
   s.camera = {};
   s.time_s = 0;
   return scene_to_json(s) + std::to_string(view);
-}
-
-bool edit_key(Scene& scene, const SceneKey& k) {
-  switch (k.type) {
-    case SceneKeyType::Number: {
-      float* v = scene_number(scene, k.key);
-      if (k.max - k.min > 1e4)
-        return ImGui::DragFloat(k.key.c_str(), v, float((k.max - k.min) * 1e-4), float(k.min),
-                                float(k.max));
-      return ImGui::SliderFloat(k.key.c_str(), v, float(k.min), float(k.max));
-    }
-    case SceneKeyType::Integer: {
-      float* v = scene_number(scene, k.key);
-      int i = int(*v);
-      bool changed = k.max - k.min > 1e4
-                         ? ImGui::DragInt(k.key.c_str(), &i, 1.0f, int(k.min), int(k.max))
-                         : ImGui::SliderInt(k.key.c_str(), &i, int(k.min), int(k.max));
-      *v = float(i);
-      return changed;
-    }
-    case SceneKeyType::Switch:
-      return ImGui::Checkbox(k.key.c_str(), scene_switch(scene, k.key));
-    case SceneKeyType::Text: {
-      std::string* t = scene_text(scene, k.key);
-      char buf[512];
-      std::snprintf(buf, sizeof buf, "%s", t->c_str());
-      if (ImGui::InputText(k.key.c_str(), buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
-        *t = buf;
-        return true;
-      }
-      return false;
-    }
-  }
-  return false;
 }
 
 struct Screenshot {
@@ -107,7 +59,7 @@ int run_demo(const DemoOptions& options) {
   Scene scene;
   uint32_t resize_frame = 0, resize_w = 0, resize_h = 0;
   try {
-    scene = resolve_scene(options.scene);
+    scene = resolve_scene(options.scene, options.sets);
     if (!options.screenshot.empty()) check_output_path(options.screenshot);
     if (!options.resize_at.empty() && std::sscanf(options.resize_at.c_str(), "%u:%ux%u",
                                                   &resize_frame, &resize_w, &resize_h) != 3)
@@ -263,17 +215,8 @@ int run_demo(const DemoOptions& options) {
           live->sun.azimuth_deg = 90.0f + 180.0f * f;
         }
       }
-      for (const auto& [title, prefixes] : panel_groups())
-        if (ImGui::CollapsingHeader(
-                title, std::string(title) == "Clouds" ? ImGuiTreeNodeFlags_DefaultOpen : 0))
-          for (const SceneKey& k : scene_keys())
-            if (std::find(prefixes.begin(), prefixes.end(), group_of(k.key)) != prefixes.end())
-              edit_key(*live, k);
-      if (ImGui::CollapsingHeader("Debug")) {
-        const char* views[] = {"none",    "base noise",    "detail noise", "weather",
-                               "density", "transmittance", "steps",        "light density"};
-        ImGui::Combo("view", &view, views, 8);
-      }
+      draw_scene_panels(*live);
+      if (ImGui::CollapsingHeader("Debug")) draw_debug_view_combo(view);
       if (ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen)) {
         std::vector<float> plot(frame_history.begin(), frame_history.end());
         ImGui::PlotLines("GPU ms", plot.data(), int(plot.size()), 0, nullptr, 0.0f, FLT_MAX,

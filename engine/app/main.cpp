@@ -30,6 +30,29 @@ void add_size_options(CLI::App& command, uint32_t& width, uint32_t& height, cons
       ->capture_default_str();
 }
 
+// --set KEY=VALUE, repeatable: any scene key over the scene file, applied in command-line order
+// with the same checks and messages as the key in a file.
+void add_set_option(CLI::App& command, std::vector<std::string>& sets, const std::string& what) {
+  command
+      .add_option_function<std::string>(
+          "--set", [&sets](const std::string& item) { sets.push_back(item); },
+          "set a scene key " + what +
+              ", e.g. --set clouds.coverage=0.3 (repeatable; every key "
+              "is listed by `nimbus scene-keys`)")
+      ->type_name("KEY=VALUE")
+      ->trigger_on_parse()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+// A flag that is short for `--set KEY=VALUE`, in the same command-line order.
+void add_set_alias(CLI::App& command, std::vector<std::string>& sets, const std::string& flag,
+                   const std::string& item, const std::string& help) {
+  command
+      .add_flag_callback(
+          flag, [&sets, item] { sets.push_back(item); }, help + " (--set " + item + ")")
+      ->trigger_on_parse();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,10 +82,13 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--no-aliasing", render.no_aliasing,
                        "give every transient image its own memory");
   render_cmd->add_flag("--print-plan", render.print_plan, "print the compiled render graph");
-  render_cmd->add_flag("--no-temporal", render.no_temporal,
-                       "trace every pixel every frame (no quarter resolution, no reprojection)");
-  render_cmd->add_flag("--no-jitter", render.no_jitter, "do not jitter the ray start per frame");
-  render_cmd->add_flag("--no-god-rays", render.no_god_rays, "no crepuscular rays");
+  add_set_option(*render_cmd, render.sets, "after the scene file");
+  add_set_alias(*render_cmd, render.sets, "--no-temporal", "temporal.enabled=false",
+                "trace every pixel every frame (no quarter resolution, no reprojection)");
+  add_set_alias(*render_cmd, render.sets, "--no-jitter", "march.jitter=false",
+                "do not jitter the ray start per frame");
+  add_set_alias(*render_cmd, render.sets, "--no-god-rays", "god_rays.enabled=false",
+                "no crepuscular rays");
   add_gpu_options(*render_cmd, render.gpu);
 
   ProfileOptions profile;
@@ -78,7 +104,9 @@ int main(int argc, char** argv) {
   profile_cmd->add_option("--csv", profile.csv, "write one row per pass per frame");
   profile_cmd->add_option("--trace", profile.trace,
                           "write a Chrome trace-event JSON file (Perfetto, chrome://tracing)");
-  profile_cmd->add_flag("--no-temporal", profile.no_temporal, "trace every pixel every frame");
+  add_set_option(*profile_cmd, profile.sets, "after the scene file");
+  add_set_alias(*profile_cmd, profile.sets, "--no-temporal", "temporal.enabled=false",
+                "trace every pixel every frame");
   add_gpu_options(*profile_cmd, profile.gpu);
 
   BenchOptions bench;
@@ -101,6 +129,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bench_cmd->add_option("--out-dir", bench.out_dir, "folder for bench.md, bench.csv, speedups.svg")
       ->capture_default_str();
+  add_set_option(*bench_cmd, bench.sets,
+                 "in every benchmark view (not the switches the configurations set)");
   add_gpu_options(*bench_cmd, bench.gpu);
 
   DemoOptions demo;
@@ -116,6 +146,7 @@ int main(int argc, char** argv) {
                        "after the last frame (and on F12), save the presented image (.png) or "
                        "the frame's linear HDR (.exr)");
   demo_cmd->add_flag("--no-ui", demo.no_ui, "hide the panels");
+  add_set_option(*demo_cmd, demo.sets, "after the scene file");
   demo_cmd->add_option("--resize-at", demo.resize_at, "FRAME:WxH, resize the window then (tests)");
   demo_cmd->add_option("--minimize-at", demo.minimize_at,
                        "minimise the window at this frame and restore it 3 frames later (tests)");
@@ -139,12 +170,14 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-') {
     std::string name = argv[1];
     bool known = false;
-    for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == name;
+    std::string commands;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == name;
+      commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    }
     if (!known) {
-      std::fprintf(stderr,
-                   "nimbus: unknown command '%s'; commands: render, profile, bench, bake-noise, "
-                   "devices, scene-keys\n",
-                   name.c_str());
+      std::fprintf(stderr, "nimbus: unknown command '%s'; commands: %s\n", name.c_str(),
+                   commands.c_str());
       return k_exit_bad_input;
     }
   }

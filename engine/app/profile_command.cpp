@@ -13,8 +13,7 @@ namespace nimbus {
 int run_profile(const ProfileOptions& options) {
   Scene scene;
   try {
-    scene = resolve_scene(options.scene);
-    if (options.no_temporal) scene.temporal.enabled = false;
+    scene = resolve_scene(options.scene, options.sets);
     for (const std::string& path : {options.csv, options.trace})
       if (!path.empty()) {
         std::filesystem::path parent = std::filesystem::path(path).parent_path();

@@ -13,13 +13,18 @@
 
 namespace nimbus {
 
-Scene resolve_scene(const std::string& name) {
-  if (name.empty()) return default_scene();
+Scene resolve_scene(const std::string& name, const std::vector<std::string>& overrides) {
+  Scene scene;
   std::error_code ec;
-  if (std::filesystem::exists(name, ec) || name.find('/') != std::string::npos ||
-      name.ends_with(".json"))
-    return load_scene(name);
-  return embedded_scene(name);
+  if (name.empty())
+    scene = default_scene();
+  else if (std::filesystem::exists(name, ec) || name.find('/') != std::string::npos ||
+           name.ends_with(".json"))
+    scene = load_scene(name);
+  else
+    scene = embedded_scene(name);
+  apply_overrides(scene, overrides);
+  return scene;
 }
 
 namespace {
@@ -61,10 +66,7 @@ int run_render(const RenderOptions& options) {
   try {
     sequence = is_sequence_pattern(options.out);
     format = check_output_path(sequence ? frame_path(options.out, 0) : options.out);
-    scene = resolve_scene(options.scene);
-    if (options.no_temporal) scene.temporal.enabled = false;
-    if (options.no_jitter) scene.march.jitter = false;
-    if (options.no_god_rays) scene.god_rays.enabled = false;
+    scene = resolve_scene(options.scene, options.sets);
     const auto& views = debug_view_names();
     view = static_cast<uint32_t>(std::find(views.begin(), views.end(), options.debug_view) -
                                  views.begin());

@@ -319,29 +319,44 @@ std::string* scene_text(Scene& scene, const std::string& key) {
   return field_of<TextField, std::string>(scene, key);
 }
 
+std::string scene_key_range(const SceneKey& k) {
+  switch (k.type) {
+    case SceneKeyType::Number:
+    case SceneKeyType::Integer:
+      return format_number(k.min) + " – " + format_number(k.max) +
+             (k.type == SceneKeyType::Integer ? ", whole" : "");
+    case SceneKeyType::Switch:
+      return "true / false";
+    case SceneKeyType::Text:
+      return "text";
+  }
+  return "";
+}
+
+std::string scene_key_default(const SceneKey& k) {
+  switch (k.type) {
+    case SceneKeyType::Number:
+    case SceneKeyType::Integer:
+      return format_number(k.default_number);
+    case SceneKeyType::Switch:
+      return k.default_switch ? "true" : "false";
+    case SceneKeyType::Text:
+      return k.default_text.empty() ? "(none)" : k.default_text;
+  }
+  return "";
+}
+
+std::string scene_key_tooltip(const SceneKey& k) {
+  const bool numeric = k.type == SceneKeyType::Number || k.type == SceneKeyType::Integer;
+  return k.description + "\n" + k.key + ": " + scene_key_range(k) +
+         (numeric && !k.unit.empty() ? " " + k.unit : "") + ", default " + scene_key_default(k);
+}
+
 std::string scene_keys_markdown() {
   std::string out = "| key | unit | range | default | meaning |\n|---|---|---|---|---|\n";
-  for (const SceneKey& k : scene_keys()) {
-    std::string range, def;
-    switch (k.type) {
-      case SceneKeyType::Number:
-      case SceneKeyType::Integer:
-        range = format_number(k.min) + " – " + format_number(k.max) +
-                (k.type == SceneKeyType::Integer ? ", whole" : "");
-        def = format_number(k.default_number);
-        break;
-      case SceneKeyType::Switch:
-        range = "true / false";
-        def = k.default_switch ? "true" : "false";
-        break;
-      case SceneKeyType::Text:
-        range = "text";
-        def = k.default_text.empty() ? "(none)" : k.default_text;
-        break;
-    }
-    out += "| `" + k.key + "` | " + k.unit + " | " + range + " | " + def + " | " + k.description +
-           " |\n";
-  }
+  for (const SceneKey& k : scene_keys())
+    out += "| `" + k.key + "` | " + k.unit + " | " + scene_key_range(k) + " | " +
+           scene_key_default(k) + " | " + k.description + " |\n";
   return out;
 }
 

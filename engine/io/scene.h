@@ -99,4 +99,11 @@ std::string* scene_text(Scene& scene, const std::string& key);
 // Markdown table of scene_keys(), for docs.
 std::string scene_keys_markdown();
 
+// A key's range and default as the docs write them ("0 – 2", "4 – 512, whole", "true / false").
+std::string scene_key_range(const SceneKey& key);
+std::string scene_key_default(const SceneKey& key);
+// What an editor shows on hover: the meaning, then the key, its range with the unit, and its
+// default, e.g. "scales the weather map's coverage\nclouds.coverage: 0 – 2 x, default 1".
+std::string scene_key_tooltip(const SceneKey& key);
+
 }  // namespace nimbus

@@ -1,5 +1,5 @@
 // Sky colour toward a direction, shared by the sky pass and the cloud pass's aerial perspective.
-// Needs `f` (FrameParams) in scope.   [5.7, 7.1]
+// Needs `f` (FrameParams) in scope: reads f.camera, f.sun and f.sky.   [5.7, 7.1]
 #ifndef NIMBUS_SKY_GLSL
 #define NIMBUS_SKY_GLSL
 #include "shared/cloud_math.h"

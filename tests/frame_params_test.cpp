@@ -1,0 +1,144 @@
+// Scene -> FrameParams on the CPU: every key lands in its own named field, the switch table
+// sets exactly its flags, and the debug view names follow NIMBUS_DEBUG_VIEWS.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <string>
+#include <vector>
+
+#include "io/scene.h"
+#include "renderer/frame_params.h"
+
+namespace nimbus {
+namespace {
+
+TEST(FrameParams, EveryKeyReachesItsNamedField) {
+  // Distinct values per key, so a swapped pair of fields shows.
+  Scene s = scene_defaults();
+  s.light = {.eccentricity = 0.11f,
+             .silver_intensity = 0.22f,
+             .silver_spread = 0.33f,
+             .powder = 0.44f,
+             .ambient = 0.55f,
+             .precipitation_absorption = 0.66f,
+             .multiple_scattering = 0.88f,
+             .cone_length_m = 777};
+  s.clouds = {.bottom_km = 1.25f,
+              .top_km = 3.5f,
+              .coverage = 0.7f,
+              .density = 1.5f,
+              .extinction_per_km = 30,
+              .erosion = 0.45f};
+  s.noise = {
+      .base_period_km = 10, .detail_period_km = 2, .curl_period_km = 4, .curl_strength_m = 123};
+  s.weather.period_km = 50;
+  s.cirrus = {.coverage = 0.25f, .altitude_km = 8, .period_km = 20};
+  s.march.min_steps = 40;
+  s.march.max_steps = 100;
+  s.march.max_distance_km = 70;
+  s.march.haze_km = 30;
+  s.god_rays = {.enabled = true, .strength = 0.6f, .decay = 0.9f, .samples = 32};
+  s.temporal.clip_sigma = 3;
+  s.wind.skew_m = 321;
+  const gpu::FrameParams p = make_frame_params(s, 64, 32, 8, NIMBUS_VIEW_STEPS);
+
+  EXPECT_EQ(p.light.eccentricity, 0.11f);
+  EXPECT_EQ(p.light.silver_intensity, 0.22f);
+  EXPECT_EQ(p.light.silver_spread, 0.33f);
+  EXPECT_EQ(p.light.powder, 0.44f);
+  EXPECT_EQ(p.light.ambient, 0.55f);
+  EXPECT_EQ(p.light.precipitation_absorption, 0.66f);
+  EXPECT_EQ(p.light.cone_length_m, 777.0f);
+  EXPECT_EQ(p.light.multiple_scattering, 0.88f);
+  EXPECT_EQ(p.clouds.bottom_m, 1250.0f);
+  EXPECT_EQ(p.clouds.top_m, 3500.0f);
+  EXPECT_EQ(p.clouds.coverage, 0.7f);
+  EXPECT_EQ(p.clouds.density, 1.5f);
+  EXPECT_EQ(p.clouds.extinction_per_m, 30.0f / 1000.0f);  // per metre, computed on the CPU
+  EXPECT_EQ(p.clouds.erosion, 0.45f);
+  EXPECT_EQ(p.noise.base_frequency, 1.0f / 10000.0f);
+  EXPECT_EQ(p.noise.detail_frequency, 1.0f / 2000.0f);
+  EXPECT_EQ(p.noise.curl_frequency, 1.0f / 4000.0f);
+  EXPECT_EQ(p.noise.curl_strength_m, 123.0f);
+  EXPECT_EQ(p.weather.frequency, 1.0f / 50000.0f);
+  EXPECT_EQ(p.cirrus.coverage, 0.25f);
+  EXPECT_EQ(p.cirrus.altitude_m, 8000.0f);
+  EXPECT_EQ(p.cirrus.frequency, 1.0f / 20000.0f);
+  EXPECT_EQ(p.march.min_steps, 40.0f);
+  EXPECT_EQ(p.march.max_steps, 100.0f);
+  EXPECT_EQ(p.march.max_distance_m, 70000.0f);
+  EXPECT_EQ(p.march.haze_m, 30000.0f);
+  EXPECT_GT(p.march.horizon_length_m, 1.0f);
+  EXPECT_LE(p.march.horizon_length_m, p.march.max_distance_m);
+  EXPECT_EQ(p.god_rays.strength, 0.6f);
+  EXPECT_EQ(p.god_rays.decay, 0.9f);
+  EXPECT_EQ(p.god_rays.samples, 32.0f);
+  EXPECT_EQ(p.temporal.clip_sigma, 3.0f);
+  EXPECT_EQ(p.temporal.trace_scale, 2u);
+  EXPECT_EQ(p.wind.skew_m, 321.0f);
+  EXPECT_EQ(p.camera.altitude_m, s.camera.altitude_m);
+  EXPECT_FLOAT_EQ(p.camera.tan_half_fov_x, p.camera.tan_half_fov_y * 2.0f);  // 64 x 32
+  EXPECT_EQ(p.debug_view, NIMBUS_VIEW_STEPS);
+  EXPECT_EQ(p.width, 64u);
+  EXPECT_EQ(p.height, 32u);
+  EXPECT_EQ(p.frame, 8u);
+}
+
+TEST(FrameParams, LinkPreviousKeepsThePreviousCameraAndWind) {
+  Scene s = scene_defaults();
+  gpu::FrameParams first = make_frame_params(s, 16, 16, 0, 0);
+  EXPECT_EQ(first.temporal.has_history, 0.0f);
+  s.camera.yaw_deg = 40;
+  s.time_s = 100;
+  gpu::FrameParams second = make_frame_params(s, 16, 16, 1, 0);
+  link_previous(second, &first);
+  EXPECT_EQ(second.temporal.has_history, 1.0f);
+  EXPECT_EQ(second.prev_camera.forward, first.camera.forward);
+  EXPECT_NE(second.prev_camera.forward, second.camera.forward);
+  EXPECT_EQ(second.wind.prev_offset_m, first.wind.offset_m);
+  EXPECT_NE(second.wind.prev_offset_m, second.wind.offset_m);
+}
+
+TEST(SwitchTable, EachSwitchSetsExactlyItsOwnFlag) {
+  uint32_t all = 0;
+  for (const SceneSwitch& sw : scene_switches()) {
+    EXPECT_EQ(std::popcount(sw.flag), 1) << sw.key;
+    EXPECT_EQ(all & sw.flag, 0u) << sw.key << " shares a bit";
+    all |= sw.flag;
+    bool is_scene_switch = false;
+    for (const SceneKey& k : scene_keys())
+      is_scene_switch = is_scene_switch || (k.key == sw.key && k.type == SceneKeyType::Switch);
+    EXPECT_TRUE(is_scene_switch) << sw.key << " is not a switch of the scene table";
+  }
+  const Scene on = scene_defaults();  // every switch on by default
+  EXPECT_EQ(make_frame_params(on, 8, 8, 0, 0).flags, all);
+  for (const SceneSwitch& sw : scene_switches()) {
+    Scene off = on;
+    sw.field(off) = false;
+    EXPECT_FALSE(sw.is_on(off));
+    EXPECT_EQ(make_frame_params(off, 8, 8, 0, 0).flags, all & ~sw.flag) << sw.key;
+  }
+}
+
+TEST(SwitchTable, TheThesisOptimisationsInItsOrder) {
+  std::vector<std::string> bench;
+  for (const SceneSwitch& sw : scene_switches())
+    if (*sw.bench) bench.push_back(sw.bench);
+  EXPECT_EQ(bench, (std::vector<std::string>{"cheap sampling", "cheap lighting",
+                                             "temporal reprojection", "adaptive steps",
+                                             "early termination", "empty-space skipping"}));
+}
+
+TEST(DebugViews, NamesFollowTheShaderValues) {
+  const auto& names = debug_view_names();
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"none", "base-noise", "detail-noise", "weather", "density",
+                                      "transmittance", "steps", "light-density"}));
+  EXPECT_EQ(debug_view_labels()[NIMBUS_VIEW_LIGHT_DENSITY], "light density");
+  EXPECT_EQ(names[NIMBUS_VIEW_BASE_NOISE], "base-noise");
+  EXPECT_EQ(names[NIMBUS_VIEW_NONE], "none");
+  EXPECT_EQ(names.size(), debug_view_labels().size());
+}
+
+}  // namespace
+}  // namespace nimbus
