@@ -41,6 +41,10 @@ struct Scene {
 #undef NIMBUS_SCENE_TOP
 #undef NIMBUS_SCENE_STRUCT
 #undef NIMBUS_SCENE_MEMBER
+#undef NIMBUS_SCENE_TYPE_Text
+#undef NIMBUS_SCENE_TYPE_Switch
+#undef NIMBUS_SCENE_TYPE_Integer
+#undef NIMBUS_SCENE_TYPE_Number
 
 enum class SceneKeyType { Number, Integer, Switch, Text };
 
@@ -78,6 +82,7 @@ Scene parse_scene(const std::string& json_text, const std::string& origin);
 // no quotes. Every value passes the same checks, with the same messages, as the key in a file;
 // errors begin "--set: ". A relative text path is taken from the working directory.
 void apply_overrides(Scene& scene, const std::vector<std::string>& overrides);
+
 Scene load_scene(const std::filesystem::path& path);
 // The scene used when none is given (scenes/cumulus.json, embedded at build time).
 Scene default_scene();
