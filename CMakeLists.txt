@@ -54,12 +54,13 @@ add_library(nimbus_engine STATIC
   engine/vk/commands.cpp
   engine/vk/descriptor_arena.cpp
   engine/graph/access.cpp
-  engine/graph/resource_desc.cpp
+  engine/vk/image_desc.cpp
   engine/graph/render_graph.cpp
   engine/graph/plan.cpp
   engine/graph/gpu_graph.cpp
   engine/graph/shader_reflection.cpp
   engine/graph/shader_check.cpp
+  engine/graph/persistent_store.cpp
   engine/io/atomic_file.cpp
   engine/io/image_writer.cpp
   engine/io/scene.cpp
@@ -67,6 +68,9 @@ add_library(nimbus_engine STATIC
   engine/renderer/frame_graph.cpp
   engine/renderer/frame_params.cpp
   engine/renderer/renderer.cpp
+  engine/renderer/cloud_textures.cpp
+  engine/renderer/frame_runner.cpp
+  engine/renderer/host_buffers.cpp
   engine/timing/pass_timer.cpp
   engine/timing/capture_files.cpp
   passes/noise_bake_pass.cpp

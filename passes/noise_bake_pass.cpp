@@ -6,20 +6,27 @@ namespace {
 
 constexpr uint32_t k_base_seed = 1, k_detail_seed = 2, k_noise2d_seed = 3;
 
-void add_bake(RenderGraph& graph, const char* shader, ImageHandle image, uint32_t seed) {
-  const ImageDesc desc = graph.resource(image.index).image;
+// The persistent volume `name` and the pass that bakes its level 0; keyed by everything that
+// pass reads: the shader, the seed and the shape (the mip passes follow from the shape).
+ImageHandle add_bake(RenderGraph& graph, const char* shader, const std::string& name,
+                     const ImageDesc& desc, uint32_t seed) {
+  const std::string key = std::string(shader) + " seed " + std::to_string(seed) + " " +
+                          std::to_string(desc.width) + "x" + std::to_string(desc.height) + "x" +
+                          std::to_string(desc.depth) + " mips " + std::to_string(desc.mip_levels) +
+                          " " + format_name(desc.format);
+  ImageHandle image = graph.create_persistent_image(name, desc, key);
   const uint32_t local = desc.is_3d() ? 4 : 8;
   graph.add_pass(std::string("bake ") + graph.resource(image.index).name)
       .shader(shader)
       .push<gpu::NoiseBakeParams>()
       .storage_write(image, Mip{0})
-      .run_once()
       .execute([=](PassContext& ctx) {
         gpu::NoiseBakeParams p{desc.width, seed};
         ctx.dispatch(p, PassContext::groups(desc.width, local),
                      PassContext::groups(desc.height, local),
                      desc.is_3d() ? PassContext::groups(desc.depth, local) : 1);
       });
+  return image;
 }
 
 // One pass per level: each reads level - 1 and writes level of the same image (two declarations
@@ -34,7 +41,6 @@ void add_mip_chain(RenderGraph& graph, ImageHandle image) {
         .push<gpu::DownsampleParams>()
         .storage_read(image, Mip{level - 1})
         .storage_write(image, Mip{level})
-        .run_once()
         .execute([=](PassContext& ctx) {
           ctx.dispatch(p, PassContext::groups(p.size_x, 4), PassContext::groups(p.size_y, 4),
                        PassContext::groups(p.size_z, 4));
@@ -44,12 +50,34 @@ void add_mip_chain(RenderGraph& graph, ImageHandle image) {
 
 }  // namespace
 
-void add_noise_bake_passes(RenderGraph& graph, const CloudTextureHandles& textures) {
-  add_bake(graph, "bake_base_noise", textures.base, k_base_seed);
+ImageDesc base_noise_desc() {
+  return {.width = 128,
+          .height = 128,
+          .depth = 128,
+          .mip_levels = 8,
+          .format = VK_FORMAT_R8G8B8A8_UNORM};
+}
+ImageDesc detail_noise_desc() {
+  return {
+      .width = 32, .height = 32, .depth = 32, .mip_levels = 6, .format = VK_FORMAT_R8G8B8A8_UNORM};
+}
+ImageDesc noise_2d_desc() {
+  return {.width = 256, .height = 256, .format = VK_FORMAT_R8G8B8A8_UNORM};
+}
+const std::vector<std::string>& noise_names() {
+  static const std::vector<std::string> names = {"base noise", "detail noise", "noise 2d"};
+  return names;
+}
+
+void add_noise_bake_passes(RenderGraph& graph, CloudTextureHandles& textures) {
+  textures.base =
+      add_bake(graph, "bake_base_noise", noise_names()[0], base_noise_desc(), k_base_seed);
   add_mip_chain(graph, textures.base);
-  add_bake(graph, "bake_detail_noise", textures.detail, k_detail_seed);
+  textures.detail =
+      add_bake(graph, "bake_detail_noise", noise_names()[1], detail_noise_desc(), k_detail_seed);
   add_mip_chain(graph, textures.detail);
-  add_bake(graph, "bake_noise_2d", textures.noise2d, k_noise2d_seed);
+  textures.noise2d =
+      add_bake(graph, "bake_noise_2d", noise_names()[2], noise_2d_desc(), k_noise2d_seed);
 }
 
 }  // namespace nimbus

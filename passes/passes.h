@@ -6,13 +6,17 @@
 #pragma once
 
 #include <functional>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "graph/render_graph.h"
 #include "shared/gpu_params.h"
 
 namespace nimbus {
 
-// The cloud model's persistent textures, imported into the graph.
+// The cloud model's persistent textures (graph.create_persistent_image): made once per key and
+// kept across frames and graphs.
 struct CloudTextureHandles {
   ImageHandle base;     // 128^3 RGBA8 with mips: Perlin-Worley + Worley fBm
   ImageHandle detail;   // 32^3 RGBA8 with mips: Worley fBm
@@ -20,20 +24,30 @@ struct CloudTextureHandles {
   ImageHandle weather;  // coverage, precipitation, type
 };
 
-// Bakes the three noise textures and their mip chains (run once, on the first frame).
-void add_noise_bake_passes(RenderGraph& graph, const CloudTextureHandles& textures);
+// The noise volumes' shapes; saved noise files must match them.
+ImageDesc base_noise_desc();
+ImageDesc detail_noise_desc();
+ImageDesc noise_2d_desc();
+// Their resource names ("base noise", "detail noise", "noise 2d"), in CloudTextureHandles order.
+const std::vector<std::string>& noise_names();
 
-// Copies buffers (each holding every mip level, level 0 first) into images: loaded noise files
-// and weather-map images (run once).
-void add_upload_pass(RenderGraph& graph, const std::string& name, ImageHandle image,
-                     BufferHandle staging);
+// Declares the three noise volumes as persistent images, keyed by shader, seed and shape, and the
+// passes that bake them and their mip chains; fills base, detail and noise2d.
+void add_noise_bake_passes(RenderGraph& graph, CloudTextureHandles& textures);
+
+// Fills the persistent image `name` from `staging`, an imported buffer in the HostWrite state
+// holding `contents` (every mip level, level 0 first: a loaded noise file or weather-map image),
+// keyed by those bytes; returns the image. Pass name: "upload <name>".
+ImageHandle add_upload_pass(RenderGraph& graph, const std::string& name, const ImageDesc& desc,
+                            std::span<const uint8_t> contents, BufferHandle staging);
 
 // Copies every mip level of `image` into the imported host-visible `buffer` (saving noise).
 void add_download_pass(RenderGraph& graph, const std::string& name, ImageHandle image,
                        BufferHandle buffer);
 
-// Generates the weather map from tiling noise (run once).
-void add_weather_pass(RenderGraph& graph, ImageHandle weather, const gpu::WeatherParams& params);
+// Generates the weather map (persistent "weather map", params.size square, keyed by `params`)
+// from tiling noise; returns it.
+ImageHandle add_weather_pass(RenderGraph& graph, const gpu::WeatherParams& params);
 
 // Computes a frame's parameters, given the previous frame's as they were uploaded (null on the
 // first frame): reprojection needs last frame's camera as it was, not as recomputed.

@@ -23,16 +23,19 @@ std::vector<VkBufferImageCopy> mip_chain_regions(const ImageDesc& desc) {
 }
 }  // namespace
 
-void add_upload_pass(RenderGraph& graph, const std::string& name, ImageHandle image,
-                     BufferHandle staging) {
-  const ImageDesc desc = graph.resource(image.index).image;
-  graph.add_pass(name).transfer_src(staging).transfer_dst(image).run_once().execute(
-      [=](PassContext& ctx) {
+ImageHandle add_upload_pass(RenderGraph& graph, const std::string& name, const ImageDesc& desc,
+                            std::span<const uint8_t> contents, BufferHandle staging) {
+  ImageHandle image = graph.create_persistent_image(name, desc, content_key("upload", contents));
+  graph.add_pass("upload " + name)
+      .transfer_src(staging)
+      .transfer_dst(image)
+      .execute([=](PassContext& ctx) {
         std::vector<VkBufferImageCopy> regions = mip_chain_regions(desc);
         vkCmdCopyBufferToImage(ctx.cmd(), ctx.buffer(staging).buffer(), ctx.image(image).image(),
                                access_info(Access::TransferDst).layout,
                                static_cast<uint32_t>(regions.size()), regions.data());
       });
+  return image;
 }
 
 void add_download_pass(RenderGraph& graph, const std::string& name, ImageHandle image,

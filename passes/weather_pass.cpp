@@ -3,16 +3,21 @@
 
 namespace nimbus {
 
-void add_weather_pass(RenderGraph& graph, ImageHandle weather, const gpu::WeatherParams& params) {
+ImageHandle add_weather_pass(RenderGraph& graph, const gpu::WeatherParams& params) {
+  // The pass reads nothing but its push constants, so they are the key.
+  ImageHandle weather = graph.create_persistent_image(
+      "weather map",
+      {.width = params.size, .height = params.size, .format = VK_FORMAT_R8G8B8A8_UNORM},
+      params_key("weather map", params));
   graph.add_pass("weather map")
       .shader("weather")
       .push<gpu::WeatherParams>()
       .storage_write(weather)
-      .run_once()
       .execute([=](PassContext& ctx) {
         ctx.dispatch(params, PassContext::groups(params.size, NIMBUS_TILE),
                      PassContext::groups(params.size, NIMBUS_TILE));
       });
+  return weather;
 }
 
 }  // namespace nimbus

@@ -100,4 +100,13 @@ TEST_F(Demo, BadTestHookIsAnInputError) {
   EXPECT_NE(out.find("--resize-at wants FRAME:WIDTHxHEIGHT"), std::string::npos) << out;
 }
 
+TEST(DemoCommand, IsListedWithTheOtherCommandsForAMistypedOne) {
+  std::string out;
+  EXPECT_EQ(run(std::string(NIMBUS_BINARY) + " dmeo", &out), 2) << out;
+  EXPECT_NE(out.find("unknown command 'dmeo'; commands: render, profile, bench, demo, bake-noise, "
+                     "devices, scene-keys"),
+            std::string::npos)
+      << out;
+}
+
 }  // namespace

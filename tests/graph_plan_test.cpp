@@ -306,25 +306,155 @@ TEST(GraphPlan, ImportedResourcesStartInTheirDeclaredState) {
   EXPECT_THROW(compile(bad), GraphError);
 }
 
-TEST(GraphPlan, RunOncePassRunsOnTheFirstFrameOnly) {
+std::vector<std::string> pass_names(const RenderGraph& g, const FramePlan& frame) {
+  std::vector<std::string> out;
+  for (const Step& s : frame.steps)
+    if (s.kind == StepKind::Pass) out.push_back(g.passes()[s.index].name);
+  return out;
+}
+
+TEST(GraphPlan, PersistentProducerRunsOnTheFirstFrameWhenOutOfDate) {
   RenderGraph g;
-  ImageHandle noise = g.import_image("noise", small());
+  ImageHandle noise = g.create_persistent_image("noise", small(), "seed 1");
   ImageHandle out = g.create_image("out", small());
-  g.add_pass("bake").storage_write(noise).run_once();
+  g.add_pass("bake").storage_write(noise);
   g.add_pass("use").sampled_read(noise).storage_write(out);
   g.mark_output(out);
-  Plan plan = compile(g);
-  EXPECT_EQ(plan.frame(0).steps.size(), 2u);
-  ASSERT_EQ(plan.frame(1).steps.size(), 1u);
-  EXPECT_EQ(g.passes()[plan.frame(1).steps[0].index].name, "use");
-  // The baked image is already visible to the sampler: no barrier on later frames.
-  EXPECT_TRUE(barriers_on(plan.frame(1).steps[0], noise.index).empty());
+  Plan plan = compile(g);  // nothing up to date: a first render, or the key changed
 
-  RenderGraph bad;
-  ImageHandle t = bad.create_image("t", small());
-  bad.add_pass("bake").storage_write(t).run_once();
-  bad.mark_output(t);
-  EXPECT_THROW(compile(bad), GraphError);
+  EXPECT_EQ(plan.produced, std::vector<uint32_t>{noise.index});
+  EXPECT_EQ(pass_names(g, plan.frame(0)), (std::vector<std::string>{"bake", "use"}));
+  // The old contents are of another key: the producer starts from nothing.
+  EXPECT_EQ(step_of(plan, 0, g, "bake").barriers,
+            (std::vector<Barrier>{
+                image_barrier(noise.index, 0, 0, COMPUTE, STORAGE_WRITE, UNDEFINED, GENERAL)}));
+  EXPECT_EQ(barriers_on(step_of(plan, 0, g, "use"), noise.index),
+            (std::vector<Barrier>{image_barrier(noise.index, COMPUTE, STORAGE_WRITE, COMPUTE,
+                                                SAMPLED_READ, GENERAL, READ_ONLY)}));
+  // Already resting in its sampled state: no barrier at the end of the frame.
+  EXPECT_TRUE(plan.frame(0).final_barriers.empty());
+  // Steady frames: the producer is skipped and the image is already visible to the sampler.
+  EXPECT_EQ(pass_names(g, plan.frame(1)), std::vector<std::string>{"use"});
+  EXPECT_TRUE(barriers_on(plan.frame(1).steps[0], noise.index).empty());
+  EXPECT_EQ(&plan.frame(9), &plan.frame(1));
+  // Persistent images never alias and are no transient memory.
+  EXPECT_EQ(plan.slot_of[noise.index], -1);
+  EXPECT_EQ(plan.transient_bytes_unaliased, estimate_bytes(small()));
+}
+
+TEST(GraphPlan, PersistentProducerIsSkippedWhenTheStoreHoldsItsKey) {
+  RenderGraph g;
+  ImageHandle noise = g.create_persistent_image("noise", small(), "seed 1");
+  ImageHandle out = g.create_image("out", small());
+  g.add_pass("bake").storage_write(noise);
+  g.add_pass("use").sampled_read(noise).storage_write(out);
+  g.mark_output(out);
+  Plan plan = compile(g, {.up_to_date = {noise.index}});
+
+  EXPECT_TRUE(plan.produced.empty());
+  EXPECT_EQ(plan.order, (std::vector<uint32_t>{0, 1}));  // live, just not run
+  for (uint64_t f : {0, 1, 5}) {
+    EXPECT_EQ(pass_names(g, plan.frame(f)), std::vector<std::string>{"use"}) << f;
+    // It starts in its resting state, as the graph that made it left it.
+    EXPECT_TRUE(barriers_on(plan.frame(f).steps[0], noise.index).empty()) << f;
+    EXPECT_TRUE(plan.frame(f).final_barriers.empty()) << f;
+  }
+  EXPECT_EQ(plan.slot_of[noise.index], -1);
+}
+
+TEST(GraphPlan, OnlyTheOutOfDatePersistentImageIsRemade) {
+  // The demo after a weather edit: the weather map's key changed, the noise's did not.
+  RenderGraph g;
+  ImageHandle noise = g.create_persistent_image("noise", small(), "seed 1");
+  ImageHandle weather = g.create_persistent_image("weather", small(), "coverage 0.4");
+  ImageHandle out = g.create_image("out", small());
+  g.add_pass("bake noise").storage_write(noise);
+  g.add_pass("noise mip 1").storage_read_write(noise);
+  g.add_pass("make weather").storage_write(weather);
+  g.add_pass("use").sampled_read(noise).sampled_read(weather).storage_write(out);
+  g.mark_output(out);
+  Plan plan = compile(g, {.up_to_date = {noise.index}});
+
+  EXPECT_EQ(plan.produced, std::vector<uint32_t>{weather.index});
+  EXPECT_EQ(pass_names(g, plan.frame(0)), (std::vector<std::string>{"make weather", "use"}));
+  EXPECT_EQ(step_of(plan, 0, g, "make weather").barriers,
+            (std::vector<Barrier>{
+                image_barrier(weather.index, 0, 0, COMPUTE, STORAGE_WRITE, UNDEFINED, GENERAL)}));
+  EXPECT_EQ(step_of(plan, 0, g, "use").barriers,
+            (std::vector<Barrier>{
+                image_barrier(weather.index, COMPUTE, STORAGE_WRITE, COMPUTE, SAMPLED_READ, GENERAL,
+                              READ_ONLY),
+                image_barrier(out.index, 0, 0, COMPUTE, STORAGE_WRITE, UNDEFINED, GENERAL)}));
+  EXPECT_EQ(pass_names(g, plan.frame(1)), std::vector<std::string>{"use"});
+
+  // With nothing up to date, both producers run, in declaration order.
+  EXPECT_EQ(pass_names(g, compile(g).frame(0)),
+            (std::vector<std::string>{"bake noise", "noise mip 1", "make weather", "use"}));
+}
+
+TEST(GraphPlan, PersistentImageEndsEveryFrameInItsRestingState) {
+  // Made but not read this frame (saving noise reads it, rendering does): the graph still leaves
+  // it where the next graph expects it.
+  RenderGraph g;
+  ImageHandle lut = g.create_persistent_image("lut", small(), "sun 30", Access::SampledRead);
+  ImageHandle out = g.create_image("out", small());
+  g.add_pass("make lut").storage_write(lut);
+  g.add_pass("other").storage_write(out);
+  g.mark_output(out);
+  Plan plan = compile(g);
+  EXPECT_TRUE(plan.is_live(0));  // a persistent image is an output: its producer is never culled
+  EXPECT_EQ(plan.frame(0).final_barriers,
+            (std::vector<Barrier>{image_barrier(lut.index, COMPUTE, STORAGE_WRITE, COMPUTE,
+                                                SAMPLED_READ, GENERAL, READ_ONLY)}));
+  EXPECT_TRUE(plan.frame(1).final_barriers.empty());
+}
+
+TEST(GraphPlan, PersistentDeclarationErrorsNameThePass) {
+  {
+    RenderGraph g;
+    EXPECT_THROW(g.create_persistent_image("no key", small(), ""), GraphError);
+  }
+  {
+    // A producer is skipped while its image is up to date, so it may make nothing else.
+    RenderGraph g;
+    ImageHandle p = g.create_persistent_image("p", small(), "k");
+    ImageHandle t = g.create_image("t", small());
+    g.add_pass("bake").storage_write(p).storage_write(t);
+    g.mark_output(t);
+    EXPECT_EQ(compile_error(g),
+              "pass 'bake' makes a persistent image and writes 't', which is not persistent");
+  }
+  {
+    RenderGraph g;
+    ImageHandle p = g.create_persistent_image("p", small(), "k");
+    ImageHandle out = g.create_image("out", small());
+    g.add_pass("use").sampled_read(p).storage_write(out);
+    g.mark_output(out);
+    EXPECT_EQ(compile_error(g),
+              "pass 'use' reads 'p', but no pass writes it (a persistent image needs a producing "
+              "pass)");
+  }
+  {
+    RenderGraph g;
+    ImageHandle p = g.create_persistent_image("p", small(), "k");
+    ImageHandle out = g.create_image("out", small());
+    g.add_pass("use").sampled_read(p).storage_write(out);
+    g.add_pass("bake").storage_write(p);
+    g.mark_output(out);
+    EXPECT_EQ(compile_error(g),
+              "pass 'use' reads 'p' before pass 'bake' writes it; declare "
+              "'bake' first");
+  }
+}
+
+TEST(GraphPlan, HistoryImagesSwapRolesEveryFrame) {
+  EXPECT_EQ(history_image_index(0, HistorySlot::Current), 0u);
+  EXPECT_EQ(history_image_index(0, HistorySlot::Previous), 1u);
+  EXPECT_EQ(history_image_index(1, HistorySlot::Current), 1u);
+  EXPECT_EQ(history_image_index(1, HistorySlot::Previous), 0u);
+  for (uint64_t f : {2ull, 7ull, 1ull << 40})
+    EXPECT_EQ(history_image_index(f, HistorySlot::Previous),
+              history_image_index(f + 1, HistorySlot::Current));
 }
 
 TEST(GraphPlan, ReadbackBufferEndsTheFrameReadableByTheHost) {
@@ -429,17 +559,15 @@ TEST(GraphPlan, TwoMipLevelsOfOneImagePlanAsOneReadWrite) {
     RenderGraph g;
     ImageDesc desc = small(VK_FORMAT_R8G8B8A8_UNORM);
     desc.mip_levels = 3;
-    ImageHandle noise = g.import_image("noise", desc);
-    g.add_pass("bake").storage_write(noise, Mip{0}).run_once();
+    ImageHandle noise = g.create_persistent_image("noise", desc, "bake 1");
+    g.add_pass("bake").storage_write(noise, Mip{0});
     for (uint32_t level = 1; level < 3; ++level) {
       PassBuilder p = g.add_pass("mip " + std::to_string(level));
       if (two_declarations)
         p.storage_read(noise, Mip{level - 1}).storage_write(noise, Mip{level});
       else
         p.storage_read_write(noise);
-      p.run_once();
     }
-    g.mark_output(noise, Access::SampledRead);
     return std::pair(std::move(g), noise);
   };
   auto [two, noise] = chain(true);

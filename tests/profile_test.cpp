@@ -52,6 +52,32 @@ TEST(PassTimer, PassesAddUpToTheFrameAndTheFrameToTheWallClock) {
   std::printf("%s", pass_table(r).c_str());
 }
 
+std::vector<std::string> first_frame_passes(const ProfileResult& r) {
+  std::vector<std::string> names;
+  for (const PassTiming& p : r.frames.at(0).passes) names.push_back(p.name);
+  return names;
+}
+
+// Both profiles go through the renderer's one frame runner and persistent store: the first frame
+// of the first bakes the noise and makes the weather map, the second's makes nothing.
+TEST(PassTimer, SecondProfileOfARendererTimesNoBake) {
+  ValidationGuard guard;
+  Renderer renderer(validated_context());
+  const RenderRequest request{.frame = {.scene = default_scene(), .width = 32, .height = 18},
+                              .frames = 1};
+  std::vector<std::string> first = first_frame_passes(renderer.profile(request, 0));
+  std::vector<std::string> second = first_frame_passes(renderer.profile(request, 0));
+  auto has = [](const std::vector<std::string>& v, const char* name) {
+    return std::find(v.begin(), v.end(), name) != v.end();
+  };
+  EXPECT_TRUE(has(first, "bake base noise"));
+  EXPECT_TRUE(has(first, "weather map"));
+  EXPECT_FALSE(has(second, "bake base noise"));
+  EXPECT_FALSE(has(second, "weather map"));
+  EXPECT_TRUE(has(second, "cloud trace (quarter)"));
+  EXPECT_EQ(first.size(), second.size() + 16);  // 3 bakes, 7 + 5 mip levels, 1 weather map
+}
+
 int run(const std::string& args, std::string* output = nullptr) {
   std::string cmd = std::string(NIMBUS_BINARY) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");

@@ -208,13 +208,13 @@ void expect_tiles(const Volume& v, int channels, const char* what) {
 
 TEST(Noise, BakedVolumesTileSeamlessly) {
   ValidationGuard guard;
-  expect_tiles(load_volume("base.nvol", Renderer::base_noise_desc()), 4, "base");
-  expect_tiles(load_volume("detail.nvol", Renderer::detail_noise_desc()), 3, "detail");
-  expect_tiles(load_volume("noise2d.nvol", Renderer::noise_2d_desc()), 3, "noise 2d");
+  expect_tiles(load_volume("base.nvol", base_noise_desc()), 4, "base");
+  expect_tiles(load_volume("detail.nvol", detail_noise_desc()), 3, "detail");
+  expect_tiles(load_volume("noise2d.nvol", noise_2d_desc()), 3, "noise 2d");
 }
 
 TEST(Noise, MipLevelsAreAveragesOfTheLevelBelow) {
-  Volume base = load_volume("base.nvol", Renderer::base_noise_desc());
+  Volume base = load_volume("base.nvol", base_noise_desc());
   const size_t level0 = size_t(128) * 128 * 128 * 4;
   // Texel (0,0,0) of level 1 is the mean of the 2x2x2 block at the origin of level 0.
   for (int c = 0; c < 4; ++c) {
@@ -250,18 +250,63 @@ TEST(Noise, BadNoiseFilesAreClearErrors) {
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
   std::ofstream(dir / "truncated.nvol", std::ios::binary).write(bytes.data(), bytes.size() - 100);
   std::ofstream(dir / "garbage.nvol") << "not a volume";
-  EXPECT_NE(load_error(dir / "missing.nvol", Renderer::detail_noise_desc())
-                .find("cannot open noise file"),
+  EXPECT_NE(load_error(dir / "missing.nvol", detail_noise_desc()).find("cannot open noise file"),
             std::string::npos);
-  EXPECT_NE(load_error(dir / "garbage.nvol", Renderer::detail_noise_desc())
-                .find("is not a Nimbus noise file"),
+  EXPECT_NE(
+      load_error(dir / "garbage.nvol", detail_noise_desc()).find("is not a Nimbus noise file"),
+      std::string::npos);
+  EXPECT_NE(load_error(dir / "truncated.nvol", detail_noise_desc()).find("is truncated"),
             std::string::npos);
-  EXPECT_NE(load_error(dir / "truncated.nvol", Renderer::detail_noise_desc()).find("is truncated"),
-            std::string::npos);
-  std::string wrong = load_error(saved_noise() / "detail.nvol", Renderer::base_noise_desc());
+  std::string wrong = load_error(saved_noise() / "detail.nvol", base_noise_desc());
   EXPECT_NE(wrong.find("holds a 32x32x32 rgba8 volume with 6 mip levels; expected 128x128x128"),
             std::string::npos)
       << wrong;
+}
+
+// ---- persistent textures ----------------------------------------------------------------------
+
+RenderResult weather_view(Renderer& r, const Scene& scene) {
+  return r.render(
+      {.frame = {.scene = scene, .width = 64, .height = 36, .debug_view = NIMBUS_VIEW_WEATHER}});
+}
+
+// The demo's case: the weather key changes between one graph's frames and the next's, on one
+// renderer (one store). The weather pass re-runs and gives exactly what a fresh renderer gives
+// for the new key; the noise, whose key did not change, is not baked again.
+TEST(PersistentTextures, WeatherEditRemakesTheWeatherMapButNotTheNoise) {
+  ValidationGuard guard;
+  Renderer& r = renderer();
+  Scene before = default_scene();
+  Scene after = before;
+  after.weather.seed += 5;
+  after.weather.coverage_bias += 0.1f;
+  RenderResult first = weather_view(r, before);
+  const uint32_t bakes = r.store().productions("base noise");
+  const uint32_t weathers = r.store().productions("weather map");
+  ASSERT_GE(bakes, 1u);
+
+  RenderResult edited = weather_view(r, after);
+  EXPECT_EQ(r.store().productions("weather map"), weathers + 1);
+  EXPECT_EQ(r.store().productions("base noise"), bakes);
+  EXPECT_EQ(r.store().productions("detail noise"), bakes);
+  EXPECT_EQ(r.store().productions("noise 2d"), bakes);
+  EXPECT_NE(edited.ldr, first.ldr);
+  // The plan of that render's first frame makes the weather map and bakes nothing.
+  EXPECT_NE(edited.plan.find("frame 0:\n"), std::string::npos) << edited.plan;
+  const std::string frame0 = edited.plan.substr(0, edited.plan.find("frame 1+:"));
+  EXPECT_NE(frame0.find("pass 'weather map'"), std::string::npos) << edited.plan;
+  EXPECT_EQ(frame0.find("pass 'bake base noise'"), std::string::npos) << edited.plan;
+
+  Renderer fresh(validated_context());
+  EXPECT_EQ(edited.ldr, weather_view(fresh, after).ldr);
+
+  // Same key again: nothing is remade, and the picture is the same.
+  EXPECT_EQ(weather_view(r, after).ldr, edited.ldr);
+  EXPECT_EQ(r.store().productions("weather map"), weathers + 1);
+  // Back to the first key: made again, exactly as the first time.
+  EXPECT_EQ(weather_view(r, before).ldr, first.ldr);
+  EXPECT_EQ(r.store().productions("weather map"), weathers + 2);
+  EXPECT_EQ(r.store().productions("base noise"), bakes);
 }
 
 // ---- weather maps from images ---------------------------------------------------------------

@@ -16,21 +16,13 @@
 namespace nimbus {
 namespace {
 
-CloudTextureHandles import_cloud_textures(RenderGraph& graph) {
-  const ImageDesc weather{.width = 512, .height = 512, .format = VK_FORMAT_R8G8B8A8_UNORM};
-  return {graph.import_image("base noise", Renderer::base_noise_desc()),
-          graph.import_image("detail noise", Renderer::detail_noise_desc()),
-          graph.import_image("noise 2d", Renderer::noise_2d_desc()),
-          graph.import_image("weather map", weather)};
-}
-
 // The frame `nimbus render` builds on its first run: noise bake with mip chains, weather map,
 // then the frame passes.
 RenderGraph real_frame(bool temporal, uint32_t debug_view) {
   RenderGraph graph;
-  CloudTextureHandles textures = import_cloud_textures(graph);
+  CloudTextureHandles textures;
   add_noise_bake_passes(graph, textures);
-  add_weather_pass(graph, textures.weather, gpu::WeatherParams{});
+  textures.weather = add_weather_pass(graph, gpu::WeatherParams{.size = 512});
   FrameSettings settings{.scene = default_scene(), .width = 96, .height = 54};
   settings.scene.temporal.enabled = temporal;
   settings.debug_view = debug_view;
@@ -150,8 +142,7 @@ TEST(ShaderBindings, SwappedDeclarationsNameThePassTheBindingAndBothTypes) {
 TEST(ShaderBindings, AWrongDescriptorTypeIsNamed) {
   RenderGraph graph;
   BufferHandle params = graph.create_buffer("frame params", {sizeof(gpu::FrameParams)});
-  ImageHandle noise =
-      graph.import_image("noise 2d", Renderer::noise_2d_desc(), Access::SampledRead);
+  ImageHandle noise = graph.import_image("noise 2d", noise_2d_desc(), Access::SampledRead);
   ImageHandle sky =
       graph.create_image("sky", {.width = 8, .height = 8, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   graph.add_pass("sky").shader("sky").storage_read(params).sampled_read(noise).storage_write(sky);
@@ -185,7 +176,7 @@ TEST(ShaderBindings, ADeclarationTheShaderLacksIsNamed) {
 
 TEST(ShaderBindings, AReadDeclaredAsAWriteIsNamed) {
   RenderGraph graph;
-  ImageHandle base = graph.import_image("base noise", Renderer::base_noise_desc());
+  ImageHandle base = graph.import_image("base noise", base_noise_desc());
   // downsample_3d reads binding 0 and writes binding 1; this pass declares the opposite.
   graph.add_pass("base noise mip 1")
       .shader("downsample_3d")

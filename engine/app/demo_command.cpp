@@ -53,264 +53,306 @@ void save_screenshot(const std::string& path, const Buffer& ldr, const Buffer& h
   std::fprintf(stderr, "saved %s\n", path.c_str());
 }
 
-}  // namespace
+// What the user controls, shown and edited by the panels.
+struct DemoState {
+  std::shared_ptr<Scene> live;
+  Scene defaults;
+  int view = 0;
+  bool paused = false, orbit = false;
+  float time_of_day = 14.0f;
+  char scene_path[512] = "scene.json";
+  Screenshot shot;
+  std::deque<double> frame_history;
+  std::vector<FrameTiming> last_timings;
+};
 
-int run_demo(const DemoOptions& options) {
-  Scene scene;
+// The test hooks: a resize and a minimise/restore in the middle of a run.
+struct TestHooks {
   uint32_t resize_frame = 0, resize_w = 0, resize_h = 0;
+  int minimize_at = -1;
+  int restore_in = -1;
+};
+
+// Mouse and key state carried between frames.
+struct InputState {
+  double last_time = 0, last_x = 0, last_y = 0;
+  bool o_was = false, p_was = false, f12_was = false;
+};
+
+// The graph the window's frames run, and what it was built for.
+struct DemoGraph {
+  ImageHandle swapchain;
+  BufferHandle ldr, hdr;  // screenshot readbacks
+  std::string key;
+  uint32_t generation = 0;
+  bool capture = false;  // this frame is saved as a screenshot
+};
+
+// Mouse-look (right button), WASD/QE fly (Shift faster, Ctrl slower), O orbit, Alt + left drag
+// moves the sun, P pauses time and wind, F12 screenshot, Esc quits.
+void handle_input(GLFWwindow* w, bool ui_mouse, bool ui_keys, bool advance_time, InputState& in,
+                  DemoState& state) {
+  Scene& live = *state.live;
+  const double now = glfwGetTime();
+  const float dt = float(std::min(now - in.last_time, 0.1));
+  in.last_time = now;
+  double mx, my;
+  glfwGetCursorPos(w, &mx, &my);
+  if (!ui_mouse && glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
+    live.camera.yaw_deg += float(mx - in.last_x) * 0.15f;
+    live.camera.pitch_deg =
+        std::clamp(live.camera.pitch_deg - float(my - in.last_y) * 0.15f, -89.0f, 89.0f);
+  }
+  if (!ui_mouse && glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
+      glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS) {
+    live.sun.azimuth_deg += float(mx - in.last_x) * 0.2f;
+    live.sun.elevation_deg =
+        std::clamp(live.sun.elevation_deg - float(my - in.last_y) * 0.2f, -10.0f, 90.0f);
+  }
+  in.last_x = mx;
+  in.last_y = my;
+  if (!ui_keys) {
+    float speed = 200.0f;  // m/s
+    if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS) speed *= 10;
+    if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS) speed *= 0.1f;
+    glm::vec3 forward = compass_direction(live.camera.yaw_deg, 0);
+    glm::vec3 right = compass_direction(live.camera.yaw_deg + 90, 0);
+    glm::vec3 move(0);
+    if (glfwGetKey(w, GLFW_KEY_W) == GLFW_PRESS) move += forward;
+    if (glfwGetKey(w, GLFW_KEY_S) == GLFW_PRESS) move -= forward;
+    if (glfwGetKey(w, GLFW_KEY_D) == GLFW_PRESS) move += right;
+    if (glfwGetKey(w, GLFW_KEY_A) == GLFW_PRESS) move -= right;
+    live.camera.east_km += move.x * speed * dt / 1000.0f;
+    live.camera.north_km -= move.z * speed * dt / 1000.0f;
+    if (glfwGetKey(w, GLFW_KEY_E) == GLFW_PRESS) live.camera.altitude_m += speed * dt;
+    if (glfwGetKey(w, GLFW_KEY_Q) == GLFW_PRESS)
+      live.camera.altitude_m = std::max(0.0f, live.camera.altitude_m - speed * dt);
+    bool o = glfwGetKey(w, GLFW_KEY_O) == GLFW_PRESS, p = glfwGetKey(w, GLFW_KEY_P) == GLFW_PRESS,
+         f12 = glfwGetKey(w, GLFW_KEY_F12) == GLFW_PRESS;
+    if (o && !in.o_was) state.orbit = !state.orbit;
+    if (p && !in.p_was) state.paused = !state.paused;
+    if (f12 && !in.f12_was) state.shot.pending = true;
+    in.o_was = o, in.p_was = p, in.f12_was = f12;
+    if (glfwGetKey(w, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(w, 1);
+  }
+  if (state.orbit) live.camera.yaw_deg += 10.0f * dt;
+  if (!state.paused && advance_time) live.time_s += dt;
+}
+
+// The panels: scene file, every scene key, debug view, timing.
+void draw_panels(const Context& context, const Window& window, DemoState& state) {
+  Scene* live = state.live.get();
+  const Scene& defaults = state.defaults;
+  int& view = state.view;
+  bool& paused = state.paused;
+  bool& orbit = state.orbit;
+  float& time_of_day = state.time_of_day;
+  char(&scene_path)[sizeof state.scene_path] = state.scene_path;
+  Screenshot& shot = state.shot;
+  const std::deque<double>& frame_history = state.frame_history;
+  const std::vector<FrameTiming>& last_timings = state.last_timings;
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(440, float(window.extent().height) - 20), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Nimbus");
+  ImGui::Text("%s", context.device_name().c_str());
+  if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::InputText("file", scene_path, sizeof scene_path);
+    if (ImGui::Button("Load")) {
+      try {
+        *live = load_scene(scene_path);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "nimbus: %s\n", e.what());
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) {
+      std::string text = scene_to_json(*live);
+      write_file_atomically(scene_path,
+                            {reinterpret_cast<const uint8_t*>(text.data()), text.size()});
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Reset")) *live = defaults;
+    ImGui::SameLine();
+    if (ImGui::Button("Screenshot")) shot.pending = true;
+    ImGui::Checkbox("pause time and wind (P)", &paused);
+    ImGui::Checkbox("orbit (O)", &orbit);
+    if (ImGui::SliderFloat("time of day", &time_of_day, 5.0f, 21.0f, "%.1f h")) {
+      // A simple sun path: rises in the east at 6, highest in the south at 13, sets at 20.
+      float f = (time_of_day - 6.0f) / 14.0f;
+      live->sun.elevation_deg = std::max(-5.0f, 60.0f * std::sin(f * 3.14159f));
+      live->sun.azimuth_deg = 90.0f + 180.0f * f;
+    }
+  }
+  draw_scene_panels(*live);
+  if (ImGui::CollapsingHeader("Debug")) draw_debug_view_combo(view);
+  if (ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen)) {
+    std::vector<float> plot(frame_history.begin(), frame_history.end());
+    ImGui::PlotLines("GPU ms", plot.data(), int(plot.size()), 0, nullptr, 0.0f, FLT_MAX,
+                     ImVec2(0, 50));
+    if (!last_timings.empty())
+      for (const PassTiming& p : last_timings.back().passes)
+        ImGui::Text("%-24s %8.2f ms", p.name.c_str(), p.gpu_ms);
+  }
+  ImGui::End();
+}
+
+// Whether the test hooks want this frame skipped (minimised: nothing to draw into).
+bool apply_test_hooks(GLFWwindow* w, uint64_t frame, TestHooks& hooks) {
+  if (hooks.resize_w && frame == hooks.resize_frame)
+    glfwSetWindowSize(w, int(hooks.resize_w), int(hooks.resize_h));
+  if (hooks.minimize_at >= 0 && frame == uint64_t(hooks.minimize_at) && hooks.restore_in < 0) {
+    glfwIconifyWindow(w);
+    hooks.restore_in = 3;
+  }
+  if (hooks.restore_in <= 0) return false;
+  --hooks.restore_in;
+  glfwWaitEventsTimeout(0.01);
+  if (hooks.restore_in == 0) glfwRestoreWindow(w);
+  return true;
+}
+
+// (Re)builds the graph when the scene's structure, the view or the window size changed: the
+// frame, a blit into the swapchain image, the UI over it and the screenshot readbacks. The
+// persistent textures stay in the renderer's store, so a rebuild re-makes only what changed.
+// Returns false (and restores the default scene) when the scene cannot be built.
+bool ensure_graph(Renderer& renderer, Window& window, UiLayer* ui, DemoState& state, DemoGraph& g) {
+  const VkExtent2D extent = window.extent();
+  std::string key = structure_key(*state.live, uint32_t(state.view)) +
+                    std::to_string(extent.width) + "x" + std::to_string(extent.height);
+  FrameRunner& runner = renderer.runner();
+  if (runner.built() && key == g.key && g.generation == window.generation()) return true;
+  runner.reset();
+  const FrameSettings settings{.scene = *state.live,
+                               .width = extent.width,
+                               .height = extent.height,
+                               .debug_view = uint32_t(state.view),
+                               .live = state.live};
   try {
-    scene = resolve_scene(options.scene, options.sets);
+    AssembledFrame a = renderer.assemble(settings);
+    const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
+    g.swapchain = a.graph.import_swapchain_image(
+        "swapchain", {.width = extent.width, .height = extent.height, .format = window.format()});
+    add_present_pass(a.graph, a.frame.ldr, g.swapchain);
+    if (ui) ui->add_pass(a.graph, g.swapchain);
+    // Copied to the host only on frames that save a screenshot.
+    g.ldr = a.buffers.readback(a.graph, "screenshot", pixels * 4);
+    add_readback_pass(a.graph, g.swapchain, g.ldr, [&g] { return g.capture; });
+    g.hdr = a.buffers.readback(a.graph, "screenshot hdr", pixels * 8);
+    add_readback_pass(a.graph, a.frame.hdr, g.hdr, [&g] { return g.capture; });
+    runner.build(std::move(a.graph), std::move(a.buffers), {.timing = true},
+                 [&](GpuGraph& gpu) { gpu.bind_import(g.swapchain, window.images()[0]); });
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "nimbus: %s\n", e.what());
+    *state.live = state.defaults;
+    return false;
+  }
+  g.key = key;
+  g.generation = window.generation();
+  if (ui) ui->sync_framebuffers();
+  return true;
+}
+
+// Runs the built graph into the next swapchain image and presents it; keeps the frame's timings
+// and saves the screenshot when `capture`. False when the swapchain had no image to give.
+bool present_frame(Renderer& renderer, Window& window, UiLayer* ui, bool capture, DemoGraph& g,
+                   DemoState& state) {
+  uint32_t index = 0;
+  if (!window.acquire(index)) return false;
+  g.capture = capture;
+  FrameRunner& runner = renderer.runner();
+  runner.gpu().bind_import(g.swapchain, window.images()[index]);
+  if (ui) ui->set_image_index(index);
+  runner.run_frame(window.image_available(), window.render_finished(index));
+  window.present(index, window.render_finished(index));
+  for (FrameTiming& t : runner.collect_timings()) {
+    state.frame_history.push_back(t.gpu_ms);
+    if (state.frame_history.size() > 120) state.frame_history.pop_front();
+    state.last_timings = {std::move(t)};
+  }
+  if (capture) {
+    const VkExtent2D extent = window.extent();
+    save_screenshot(state.shot.path, runner.buffers()[g.ldr], runner.buffers()[g.hdr], extent.width,
+                    extent.height, window.format());
+    state.shot.pending = false;
+  }
+  return true;
+}
+
+// What the options say, checked before a window opens (bad input exits 2).
+struct DemoSetup {
+  Scene scene;
+  TestHooks hooks;
+  PresentMode mode = PresentMode::Fifo;
+};
+
+DemoSetup check_options(const DemoOptions& options) {
+  DemoSetup setup;
+  setup.hooks.minimize_at = options.minimize_at;
+  try {
+    setup.scene = resolve_scene(options.scene, options.sets);
     if (!options.screenshot.empty()) check_output_path(options.screenshot);
-    if (!options.resize_at.empty() && std::sscanf(options.resize_at.c_str(), "%u:%ux%u",
-                                                  &resize_frame, &resize_w, &resize_h) != 3)
+    if (!options.resize_at.empty() &&
+        std::sscanf(options.resize_at.c_str(), "%u:%ux%u", &setup.hooks.resize_frame,
+                    &setup.hooks.resize_w, &setup.hooks.resize_h) != 3)
       throw InputError("--resize-at wants FRAME:WIDTHxHEIGHT, not '" + options.resize_at + "'");
   } catch (const SceneError& e) {
     throw InputError(e.what());
   } catch (const IoError& e) {
     throw InputError(e.what());
   }
-  PresentMode mode = options.present == "mailbox"     ? PresentMode::Mailbox
-                     : options.present == "immediate" ? PresentMode::Immediate
-                                                      : PresentMode::Fifo;
+  setup.mode = options.present == "mailbox"     ? PresentMode::Mailbox
+               : options.present == "immediate" ? PresentMode::Immediate
+                                                : PresentMode::Fifo;
+  return setup;
+}
 
+}  // namespace
+
+int run_demo(const DemoOptions& options) {
+  DemoSetup setup = check_options(options);
   WindowSystem windows;
   Context context({.validation = options.gpu.validation,
                    .device_name = options.gpu.device,
                    .instance_extensions = windows.instance_extensions(),
                    .swapchain = true});
-  Window window(context, options.width, options.height, "Nimbus", mode);
+  Window window(context, options.width, options.height, "Nimbus", setup.mode);
   Renderer renderer(context);
   std::unique_ptr<UiLayer> ui;
   if (!options.no_ui) ui = std::make_unique<UiLayer>(context, window);
-  CommandRunner commands(context);
-  Allocator allocator(context);
 
-  auto live = std::make_shared<Scene>(scene);
-  const Scene defaults = scene;
-  int view = 0;
-  bool paused = false, orbit = false;
-  float time_of_day = 14.0f;
-  char scene_path[512] = "scene.json";
-  Screenshot shot{options.screenshot.empty() ? "nimbus-demo.png" : options.screenshot, false};
-  std::deque<double> frame_history;
-  std::vector<FrameTiming> last_timings;
-
-  std::unique_ptr<Renderer::LiveGraph> graph;
-  std::unique_ptr<PassTimer> timer;
-  std::unique_ptr<Buffer> ldr_readback, hdr_readback;
-  ImageHandle swap_handle;
-  std::string built_key;
-  uint32_t built_generation = 0;
-  uint64_t graph_frame = 0, frame = 0;
-  int restore_in = -1;
-  bool capture = false;  // this frame is saved as a screenshot
-  double last_time = glfwGetTime();
-  double last_x = 0, last_y = 0;
-
+  DemoState state;
+  state.live = std::make_shared<Scene>(setup.scene);
+  state.defaults = setup.scene;
+  state.shot = {options.screenshot.empty() ? "nimbus-demo.png" : options.screenshot, false};
+  InputState input;
+  input.last_time = glfwGetTime();
+  DemoGraph graph;
+  uint64_t frame = 0;
   while (!window.should_close() && (options.frames == 0 || frame < options.frames)) {
     glfwPollEvents();
-    // Test hooks: a resize and a minimise/restore in the middle of a run.
-    if (resize_w && frame == resize_frame)
-      glfwSetWindowSize(window.handle(), int(resize_w), int(resize_h));
-    if (options.minimize_at >= 0 && frame == uint64_t(options.minimize_at) && restore_in < 0) {
-      glfwIconifyWindow(window.handle());
-      restore_in = 3;
-    }
-    if (restore_in > 0) {
-      // Minimised: nothing to draw into; count the frame so the run still ends.
-      --restore_in;
-      glfwWaitEventsTimeout(0.01);
-      if (restore_in == 0) glfwRestoreWindow(window.handle());
-      ++frame;
+    if (apply_test_hooks(window.handle(), frame, setup.hooks)) {
+      ++frame;  // count the minimised frame so the run still ends
       continue;
     }
     if (!window.ensure_swapchain()) {
       glfwWaitEventsTimeout(0.05);
       continue;
     }
-
-    // Input: mouse-look (right button), WASD/QE fly (Shift faster, Ctrl slower), O orbit,
-    // Alt + left drag moves the sun, P pauses time and wind, F12 screenshot.
-    const double now = glfwGetTime();
-    const float dt = float(std::min(now - last_time, 0.1));
-    last_time = now;
-    double mx, my;
-    glfwGetCursorPos(window.handle(), &mx, &my);
-    const bool ui_mouse = ui && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse;
-    const bool ui_keys = ui && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard;
-    GLFWwindow* w = window.handle();
-    if (!ui_mouse && glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
-      live->camera.yaw_deg += float(mx - last_x) * 0.15f;
-      live->camera.pitch_deg =
-          std::clamp(live->camera.pitch_deg - float(my - last_y) * 0.15f, -89.0f, 89.0f);
-    }
-    if (!ui_mouse && glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
-        glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS) {
-      live->sun.azimuth_deg += float(mx - last_x) * 0.2f;
-      live->sun.elevation_deg =
-          std::clamp(live->sun.elevation_deg - float(my - last_y) * 0.2f, -10.0f, 90.0f);
-    }
-    last_x = mx;
-    last_y = my;
-    if (!ui_keys) {
-      float speed = 200.0f;  // m/s
-      if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS) speed *= 10;
-      if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS) speed *= 0.1f;
-      glm::vec3 forward = compass_direction(live->camera.yaw_deg, 0);
-      glm::vec3 right = compass_direction(live->camera.yaw_deg + 90, 0);
-      glm::vec3 move(0);
-      if (glfwGetKey(w, GLFW_KEY_W) == GLFW_PRESS) move += forward;
-      if (glfwGetKey(w, GLFW_KEY_S) == GLFW_PRESS) move -= forward;
-      if (glfwGetKey(w, GLFW_KEY_D) == GLFW_PRESS) move += right;
-      if (glfwGetKey(w, GLFW_KEY_A) == GLFW_PRESS) move -= right;
-      live->camera.east_km += move.x * speed * dt / 1000.0f;
-      live->camera.north_km -= move.z * speed * dt / 1000.0f;
-      if (glfwGetKey(w, GLFW_KEY_E) == GLFW_PRESS) live->camera.altitude_m += speed * dt;
-      if (glfwGetKey(w, GLFW_KEY_Q) == GLFW_PRESS)
-        live->camera.altitude_m = std::max(0.0f, live->camera.altitude_m - speed * dt);
-      static bool o_was = false, p_was = false, f12_was = false;
-      bool o = glfwGetKey(w, GLFW_KEY_O) == GLFW_PRESS, p = glfwGetKey(w, GLFW_KEY_P) == GLFW_PRESS,
-           f12 = glfwGetKey(w, GLFW_KEY_F12) == GLFW_PRESS;
-      if (o && !o_was) orbit = !orbit;
-      if (p && !p_was) paused = !paused;
-      if (f12 && !f12_was) shot.pending = true;
-      o_was = o, p_was = p, f12_was = f12;
-      if (glfwGetKey(w, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(w, 1);
-    }
-    if (orbit) live->camera.yaw_deg += 10.0f * dt;
-    if (!paused && !options.frames) live->time_s += dt;
-
+    const bool imgui = ui && ImGui::GetCurrentContext();
+    handle_input(window.handle(), imgui && ImGui::GetIO().WantCaptureMouse,
+                 imgui && ImGui::GetIO().WantCaptureKeyboard, !options.frames, input, state);
     if (ui) {
       ui->new_frame();
-      ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-      ImGui::SetNextWindowSize(ImVec2(440, float(window.extent().height) - 20),
-                               ImGuiCond_FirstUseEver);
-      ImGui::Begin("Nimbus");
-      ImGui::Text("%s", context.device_name().c_str());
-      if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::InputText("file", scene_path, sizeof scene_path);
-        if (ImGui::Button("Load")) {
-          try {
-            *live = load_scene(scene_path);
-          } catch (const std::exception& e) {
-            std::fprintf(stderr, "nimbus: %s\n", e.what());
-          }
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Save")) {
-          std::string text = scene_to_json(*live);
-          write_file_atomically(scene_path,
-                                {reinterpret_cast<const uint8_t*>(text.data()), text.size()});
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Reset")) *live = defaults;
-        ImGui::SameLine();
-        if (ImGui::Button("Screenshot")) shot.pending = true;
-        ImGui::Checkbox("pause time and wind (P)", &paused);
-        ImGui::Checkbox("orbit (O)", &orbit);
-        if (ImGui::SliderFloat("time of day", &time_of_day, 5.0f, 21.0f, "%.1f h")) {
-          // A simple sun path: rises in the east at 6, highest in the south at 13, sets at 20.
-          float f = (time_of_day - 6.0f) / 14.0f;
-          live->sun.elevation_deg = std::max(-5.0f, 60.0f * std::sin(f * 3.14159f));
-          live->sun.azimuth_deg = 90.0f + 180.0f * f;
-        }
-      }
-      draw_scene_panels(*live);
-      if (ImGui::CollapsingHeader("Debug")) draw_debug_view_combo(view);
-      if (ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen)) {
-        std::vector<float> plot(frame_history.begin(), frame_history.end());
-        ImGui::PlotLines("GPU ms", plot.data(), int(plot.size()), 0, nullptr, 0.0f, FLT_MAX,
-                         ImVec2(0, 50));
-        if (!last_timings.empty())
-          for (const PassTiming& p : last_timings.back().passes)
-            ImGui::Text("%-24s %8.2f ms", p.name.c_str(), p.gpu_ms);
-      }
-      ImGui::End();
+      draw_panels(context, window, state);
       ui->end_frame();
     }
-
-    // (Re)build the graph when the structure or the size changed.
-    const VkExtent2D extent = window.extent();
-    std::string key = structure_key(*live, uint32_t(view)) + std::to_string(extent.width) + "x" +
-                      std::to_string(extent.height);
-    if (!graph || key != built_key || built_generation != window.generation()) {
-      vkDeviceWaitIdle(context.device());
-      graph.reset();
-      timer.reset();
-      const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
-      ldr_readback =
-          std::make_unique<Buffer>(context, allocator, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                   MemoryUse::HostReadback, "screenshot");
-      hdr_readback =
-          std::make_unique<Buffer>(context, allocator, pixels * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                   MemoryUse::HostReadback, "screenshot hdr");
-      BufferHandle ldr_h, hdr_h;
-      FrameSettings settings{.scene = *live,
-                             .width = extent.width,
-                             .height = extent.height,
-                             .debug_view = uint32_t(view),
-                             .live = live};
-      try {
-        graph = renderer.build_live(
-            settings,
-            [&](RenderGraph& g, const FrameGraph& f) {
-              swap_handle = g.import_swapchain_image(
-                  "swapchain",
-                  {.width = extent.width, .height = extent.height, .format = window.format()});
-              add_present_pass(g, f.ldr, swap_handle);
-              if (ui) ui->add_pass(g, swap_handle);
-              ldr_h = g.import_buffer("screenshot", {pixels * 4});
-              add_readback_pass(g, swap_handle, ldr_h, [&] { return capture; });
-              hdr_h = g.import_buffer("screenshot hdr", {pixels * 8});
-              add_readback_pass(g, f.hdr, hdr_h, [&] { return capture; });
-            },
-            [&](GpuGraph& gpu) {
-              gpu.bind_import(swap_handle, window.images()[0]);
-              gpu.bind_import(ldr_h, *ldr_readback);
-              gpu.bind_import(hdr_h, *hdr_readback);
-            });
-      } catch (const IoError& e) {
-        std::fprintf(stderr, "nimbus: %s\n", e.what());
-        *live = defaults;
-        continue;
-      }
-      timer = std::make_unique<PassTimer>(context, uint32_t(graph->gpu->graph().passes().size()));
-      graph->gpu->set_pass_hook(timer->hook(*graph->gpu));
-      built_key = key;
-      built_generation = window.generation();
-      graph_frame = 0;
-      if (ui) ui->sync_framebuffers();
-    }
-
-    uint32_t index = 0;
-    if (!window.acquire(index)) continue;
+    if (!ensure_graph(renderer, window, ui.get(), state, graph)) continue;
     // Copy the frame to the host only when it is saved.
-    capture = shot.pending ||
-              (options.frames && frame + 1 == options.frames && !options.screenshot.empty());
-    graph->gpu->bind_import(swap_handle, window.images()[index]);
-    if (ui) ui->set_image_index(index);
-    VkCommandBuffer cmd = commands.begin();
-    timer->begin_frame(cmd, graph_frame);
-    graph->gpu->record(cmd, graph_frame);
-    timer->end_frame(cmd);
-    timer->submitted();
-    commands.submit_and_wait(window.image_available(), window.render_finished(index));
-    window.present(index, window.render_finished(index));
-    renderer.textures_ready();
-    for (FrameTiming& t : timer->collect()) {
-      frame_history.push_back(t.gpu_ms);
-      if (frame_history.size() > 120) frame_history.pop_front();
-      last_timings = {std::move(t)};
-    }
-    ++graph_frame;
-    ++frame;
-    if (capture) {
-      save_screenshot(shot.path, *ldr_readback, *hdr_readback, extent.width, extent.height,
-                      window.format());
-      shot.pending = false;
-    }
+    const bool capture = state.shot.pending || (options.frames && frame + 1 == options.frames &&
+                                                !options.screenshot.empty());
+    if (present_frame(renderer, window, ui.get(), capture, graph, state)) ++frame;
   }
-  vkDeviceWaitIdle(context.device());
+  renderer.runner().reset();
   return exit_status(context);
 }
 

@@ -1,5 +1,6 @@
 #include "graph/gpu_graph.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "graph/shader_check.h"
@@ -93,12 +94,13 @@ void PassContext::record_dispatch(const void* push, uint32_t push_bytes,
 // ---- GpuGraph ---------------------------------------------------------------------------------
 
 GpuGraph::GpuGraph(const Context& context, Allocator& allocator, const Samplers& samplers,
-                   PipelineCache& pipelines, RenderGraph graph)
+                   PipelineCache& pipelines, RenderGraph graph, PersistentStore* store)
     : context_(context),
       allocator_(allocator),
       samplers_(samplers),
       pipelines_(pipelines),
       graph_(std::move(graph)),
+      store_(store),
       descriptors_(context) {}
 
 GpuGraph::~GpuGraph() {
@@ -160,6 +162,12 @@ void GpuGraph::build(CompileOptions options) {
         if (res.is_image ? !imported_images_.count(r) : !imported_buffers_.count(r))
           throw GraphError("imported '" + res.name + "' has no GPU object (bind_import)");
         break;
+      case ResourceKind::Persistent:
+        if (!store_)
+          throw GraphError("persistent '" + res.name + "' needs a PersistentStore (GpuGraph)");
+        persistent_images_[r] = store_->acquire(res.name, res.image, graph_.image_usage(r));
+        if (store_->holds(res.name, res.key, *res.final_access)) options.up_to_date.push_back(r);
+        break;
     }
   }
   options.memory_need = [this](uint32_t r) {
@@ -200,7 +208,9 @@ const Image& GpuGraph::image(uint32_t resource, HistorySlot slot, uint64_t frame
     case ResourceKind::Imported:
       return *imported_images_.at(resource);
     case ResourceKind::History:
-      return history_images_.at(resource)[(frame + (slot == HistorySlot::Previous ? 1 : 0)) % 2];
+      return history_images_.at(resource)[history_image_index(frame, slot)];
+    case ResourceKind::Persistent:
+      return *persistent_images_.at(resource);
   }
   throw std::logic_error("bad resource kind");
 }
@@ -250,8 +260,21 @@ void GpuGraph::emit_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& ba
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+void GpuGraph::check_persistent(bool first_frame) const {
+  for (const auto& [r, image] : persistent_images_) {
+    const ResourceDecl& res = graph_.resource(r);
+    bool remade = store_->image(res.name) != image.get();
+    bool made_here = first_frame && std::find(plan_.produced.begin(), plan_.produced.end(), r) !=
+                                        plan_.produced.end();
+    if (remade || (!made_here && !store_->holds(res.name, res.key, *res.final_access)))
+      throw std::logic_error("persistent image '" + res.name +
+                             "' was remade by another graph since this one was built; rebuild it");
+  }
+}
+
 void GpuGraph::record(VkCommandBuffer cmd, uint64_t frame) const {
   if (!built_) throw std::logic_error("GpuGraph::record before build");
+  check_persistent(frame == 0);
   const FramePlan& fp = plan_.frame(frame);
   descriptors_.begin_frame(frame);
   for (const Step& step : fp.steps) {
@@ -282,6 +305,11 @@ void GpuGraph::record(VkCommandBuffer cmd, uint64_t frame) const {
     emit_barriers(cmd, fp.final_barriers, frame);
     context_.end_label(cmd);
   }
+  if (frame == 0)
+    for (uint32_t r : plan_.produced) {
+      const ResourceDecl& res = graph_.resource(r);
+      store_->produced(res.name, res.key, *res.final_access);
+    }
 }
 
 }  // namespace nimbus

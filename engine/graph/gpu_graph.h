@@ -1,7 +1,8 @@
 // Executes a compiled render graph on the GPU: creates the transient and history images and the
-// passes' pipelines, binds aliased transients to shared memory slots, and records each frame's
-// barriers (from the plan) and passes (their execute callbacks, whose dispatches get descriptors
-// written from the pass's declarations) into a command buffer.
+// passes' pipelines, takes the persistent images from a PersistentStore, binds aliased
+// transients to shared memory slots, and records each frame's barriers (from the plan) and
+// passes (their execute callbacks, whose dispatches get descriptors written from the pass's
+// declarations) into a command buffer.
 #pragma once
 
 #include <array>
@@ -12,6 +13,7 @@
 #include <typeinfo>
 #include <vector>
 
+#include "graph/persistent_store.h"
 #include "graph/plan.h"
 #include "graph/render_graph.h"
 #include "vk/allocator.h"
@@ -70,9 +72,9 @@ class GpuGraph {
   using PassHook = std::function<void(VkCommandBuffer, uint32_t pass, bool begin)>;
 
   // `pipelines` provides the passes' shaders (and, with reflection, checks them); it must
-  // outlive the GpuGraph.
+  // outlive the GpuGraph. `store` keeps the persistent images; a graph that declares any needs one.
   GpuGraph(const Context& context, Allocator& allocator, const Samplers& samplers,
-           PipelineCache& pipelines, RenderGraph graph);
+           PipelineCache& pipelines, RenderGraph graph, PersistentStore* store = nullptr);
   ~GpuGraph();
 
   // Physical objects for imported resources; they must outlive the GpuGraph.
@@ -81,10 +83,13 @@ class GpuGraph {
 
   // Checks every pass's declarations against its shader's reflection (GraphError naming pass,
   // binding and both types), compiles with the device's real memory requirements, and creates
-  // every graph-owned resource and the live passes' pipelines.
+  // every graph-owned resource and the live passes' pipelines. Persistent images the store holds
+  // with the declared key are up to date (options.up_to_date is filled in here).
   void build(CompileOptions options = {});
 
-  // Records frame `frame` (0 = first: clears history, runs run-once passes).
+  // Records frame `frame` (0 = first: clears history, runs the producers of out-of-date
+  // persistent images, after which the store holds their keys). Throws if another graph has
+  // remade one of this graph's persistent images since.
   void record(VkCommandBuffer cmd, uint64_t frame) const;
 
   void set_pass_hook(PassHook hook) { hook_ = std::move(hook); }
@@ -105,6 +110,7 @@ class GpuGraph {
  private:
   void emit_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers,
                      uint64_t frame) const;
+  void check_persistent(bool first_frame) const;
 
   const Context& context_;
   Allocator& allocator_;
@@ -113,6 +119,7 @@ class GpuGraph {
   RenderGraph graph_;
   std::vector<const ComputePipeline*> pipelines_of_pass_;
   Plan plan_;
+  PersistentStore* store_;
   bool built_ = false;
   PassHook hook_;
   mutable DescriptorArena descriptors_;
@@ -122,6 +129,7 @@ class GpuGraph {
   std::map<uint32_t, Image> transient_images_;
   std::map<uint32_t, Buffer> owned_buffers_;
   std::map<uint32_t, std::array<Image, 2>> history_images_;
+  std::map<uint32_t, std::shared_ptr<const Image>> persistent_images_;
   std::vector<Allocation> slot_memory_;
 };
 

@@ -29,11 +29,13 @@ void validate(const RenderGraph& graph) {
     const PassDecl& pass = passes[p];
     if (!pass.accesses.size() && !pass.side_effect)
       throw GraphError("pass '" + pass.name + "' declares no resources and no side effect");
+    const bool producer = graph.is_producer(static_cast<uint32_t>(p));
     for (const AccessDecl& a : pass.accesses) {
       const ResourceDecl& r = graph.resource(a.resource);
-      if (pass.run_once && writes(a.access) && r.kind != ResourceKind::Imported)
-        throw GraphError("run-once pass '" + pass.name + "' writes '" + r.name +
-                         "', which does not persist; import it instead");
+      // A producer is skipped while its images are up to date, so it may not make anything else.
+      if (producer && writes(a.access) && r.kind != ResourceKind::Persistent)
+        throw GraphError("pass '" + pass.name + "' makes a persistent image and writes '" + r.name +
+                         "', which is not persistent");
       if (a.slot == HistorySlot::Previous) {
         bool any = std::any_of(passes.begin(), passes.end(),
                                [&](const PassDecl& q) { return writes_current(q, a.resource); });
@@ -51,10 +53,11 @@ void validate(const RenderGraph& graph) {
         if (writes_current(passes[q], a.resource))
           throw GraphError("pass '" + pass.name + "' reads '" + r.name + "' before pass '" +
                            passes[q].name + "' writes it; declare '" + passes[q].name + "' first");
-      throw GraphError("pass '" + pass.name + "' reads '" + r.name + "', but no pass writes it" +
-                       (r.kind == ResourceKind::Imported
-                            ? " (import it with a state if it holds data already)"
-                            : ""));
+      throw GraphError(
+          "pass '" + pass.name + "' reads '" + r.name + "', but no pass writes it" +
+          (r.kind == ResourceKind::Imported ? " (import it with a state if it holds data already)"
+           : r.kind == ResourceKind::Persistent ? " (a persistent image needs a producing pass)"
+                                                : ""));
     }
   }
 }
@@ -176,10 +179,14 @@ class Simulator {
       }
     }
     state_.resize(next);
-    for (uint32_t r = 0; r < resources.size(); ++r)
-      if (resources[r].kind == ResourceKind::Imported && resources[r].imported_state) {
+    for (uint32_t r = 0; r < resources.size(); ++r) {
+      std::optional<Access> start;
+      if (resources[r].kind == ResourceKind::Imported) start = resources[r].imported_state;
+      if (resources[r].kind == ResourceKind::Persistent && !produced(r))
+        start = resources[r].final_access;
+      if (start) {
         // As if the declared access had just happened on this queue.
-        const AccessInfo& info = access_info(*resources[r].imported_state);
+        const AccessInfo& info = access_info(*start);
         MemoryState& s = state_[base_[r]];
         s.layout = resources[r].is_image ? info.layout : VK_IMAGE_LAYOUT_UNDEFINED;
         if (info.writes) {
@@ -189,6 +196,12 @@ class Simulator {
           s.read_stages = info.stage;
         }
       }
+    }
+    // A producer runs on frame 0 when any persistent image it writes is out of date.
+    runs_first_frame_.assign(graph.passes().size(), false);
+    for (uint32_t p = 0; p < graph.passes().size(); ++p)
+      for (const AccessDecl& a : graph.passes()[p].accesses)
+        if (writes(a.access) && produced(a.resource)) runs_first_frame_[p] = true;
   }
 
   FramePlan run_frame(uint64_t frame) {
@@ -204,7 +217,7 @@ class Simulator {
         }
     }
     for (uint32_t p : plan_.order) {
-      if (frame > 0 && passes[p].run_once) continue;
+      if (graph_.is_producer(p) && (frame > 0 || !runs_first_frame_[p])) continue;
       Step step{StepKind::Pass, p, {}};
       for (const AccessDecl& a : passes[p].synchronised_accesses())
         access(a.resource, a.slot, a.access, frame, step.barriers);
@@ -226,11 +239,13 @@ class Simulator {
     return false;
   }
 
+  bool produced(uint32_t r) const {
+    return std::find(plan_.produced.begin(), plan_.produced.end(), r) != plan_.produced.end();
+  }
+
   MemoryState& memory(uint32_t r, HistorySlot slot, uint64_t frame) {
     if (graph_.resource(r).kind != ResourceKind::History) return state_[base_[r]];
-    // The two images swap roles every frame: "current" of frame f is image f % 2.
-    uint64_t image = (frame + (slot == HistorySlot::Previous ? 1 : 0)) % 2;
-    return state_[base_[r] + image];
+    return state_[base_[r] + history_image_index(frame, slot)];
   }
 
   void access(uint32_t r, HistorySlot slot, Access kind, uint64_t frame,
@@ -304,6 +319,7 @@ class Simulator {
   std::vector<uint32_t> base_;
   std::vector<MemoryState> state_;
   std::vector<bool> used_;
+  std::vector<bool> runs_first_frame_;  // per pass
 };
 
 std::string mib(VkDeviceSize bytes) {
@@ -341,6 +357,11 @@ Plan compile(const RenderGraph& graph, const CompileOptions& options) {
       l.last = static_cast<int>(i);
     }
   assign_memory(graph, options, plan);
+  for (uint32_t r = 0; r < graph.resources().size(); ++r)
+    if (graph.resource(r).kind == ResourceKind::Persistent && plan.lifetimes[r].first >= 0 &&
+        std::find(options.up_to_date.begin(), options.up_to_date.end(), r) ==
+            options.up_to_date.end())
+      plan.produced.push_back(r);
 
   // Frame 0 is special; frames 1.. repeat after at most two more (history images alternate).
   Simulator sim(graph, plan);

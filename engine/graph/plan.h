@@ -4,8 +4,9 @@
 // Barriers are derived by simulating the frames over the synchronisation state of each piece of
 // memory (a transient memory slot, an imported resource, each of a history resource's two
 // images), with every stage/access/layout taken from the access table. Frame 0 differs from
-// later ones (history is cleared, run-once passes run, imported resources start in their declared
-// state); the plan holds frames until they repeat, and frame(i) returns the one for frame i.
+// later ones (history is cleared, the producers of out-of-date persistent images run, imported
+// and up-to-date persistent resources start in their declared state); the plan holds frames
+// until they repeat, and frame(i) returns the one for frame i.
 #pragma once
 
 #include <cstdint>
@@ -73,11 +74,15 @@ struct Lifetime {
 struct CompileOptions {
   bool aliasing = true;  // let transient images with disjoint lifetimes share memory
   std::function<MemoryNeed(uint32_t resource)> memory_need;  // default: estimate_bytes
+  // Persistent resources whose store already holds their key: they start frame 0 in their
+  // resting state and their producers do not run. The others are (re)made on frame 0.
+  std::vector<uint32_t> up_to_date;
 };
 
 struct Plan {
-  std::vector<uint32_t> order;   // live passes, execution order (frame 0, run-once included)
-  std::vector<uint32_t> culled;  // passes nothing needs
+  std::vector<uint32_t> order;     // live passes, execution order (producers included)
+  std::vector<uint32_t> culled;    // passes nothing needs
+  std::vector<uint32_t> produced;  // persistent resources frame 0 makes (not up to date)
   std::vector<FramePlan> frames;
   std::vector<Lifetime> lifetimes;  // per resource
   std::vector<int> slot_of;         // per resource: memory slot, or -1

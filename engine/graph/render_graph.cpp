@@ -137,10 +137,6 @@ PassBuilder& PassBuilder::side_effect() {
   graph_.passes_[pass_].side_effect = true;
   return *this;
 }
-PassBuilder& PassBuilder::run_once() {
-  graph_.passes_[pass_].run_once = true;
-  return *this;
-}
 PassBuilder& PassBuilder::execute(std::function<void(PassContext&)> callback) {
   graph_.passes_[pass_].execute = std::move(callback);
   return *this;
@@ -198,6 +194,25 @@ BufferHandle RenderGraph::import_buffer(std::string name, const BufferDesc& desc
                         .buffer = desc,
                         .kind = ResourceKind::Imported,
                         .imported_state = state})};
+}
+
+ImageHandle RenderGraph::create_persistent_image(std::string name, const ImageDesc& desc,
+                                                 std::string key, Access resting) {
+  if (key.empty()) throw GraphError("persistent image '" + name + "' needs a key");
+  ImageHandle h = {add_resource({.name = std::move(name),
+                                 .is_image = true,
+                                 .image = desc,
+                                 .kind = ResourceKind::Persistent,
+                                 .key = std::move(key)})};
+  mark_output(h, resting);
+  return h;
+}
+
+bool RenderGraph::is_producer(uint32_t pass) const {
+  for (const AccessDecl& a : passes_.at(pass).accesses)
+    if (access_info(a.access).writes && resources_[a.resource].kind == ResourceKind::Persistent)
+      return true;
+  return false;
 }
 
 void RenderGraph::mark_output(ImageHandle image, std::optional<Access> final_access) {

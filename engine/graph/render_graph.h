@@ -12,9 +12,13 @@
 //   - imported resources declared as holding valid contents at frame start, and
 //   - history reads, which see what the resource held at the end of the previous frame (on the
 //     first frame the graph clears it to zero first, so nobody reads garbage).
-// Passes whose results nothing uses are culled unless marked side_effect(). Passes marked
-// run_once() (noise baking) execute on the first frame only; their outputs must be imported
-// (persistent) resources.
+// Passes whose results nothing uses are culled unless marked side_effect().
+//
+// Persistent images (baked noise, the weather map, later atmosphere LUTs) outlive the graph: they
+// live in a PersistentStore (persistent_store.h) together with the key of what they hold, a text
+// derived from every parameter their producing passes read. A pass that writes a persistent
+// image is its producer: it runs on a graph's first frame when the store holds another key (or
+// nothing) for that image, and never otherwise; the plan has the barriers of both cases.
 #pragma once
 
 #include <cstdint>
@@ -26,8 +30,8 @@
 #include <vector>
 
 #include "graph/access.h"
-#include "graph/resource_desc.h"
 #include "vk/descriptor_type.h"
+#include "vk/image_desc.h"
 #include "vk/resources.h"
 
 namespace nimbus {
@@ -41,13 +45,20 @@ class GraphError : public std::runtime_error {
 };
 
 enum class ResourceKind : uint8_t {
-  Transient,  // created by the graph, contents live within one frame, may share memory
-  Imported,   // owned outside the graph (noise volumes, readback buffers), persists across frames
-  History,    // two images that swap roles each frame: this frame's write is next frame's read
+  Transient,   // created by the graph, contents live within one frame, may share memory
+  Imported,    // owned outside the graph (readback and staging buffers, swapchain images)
+  History,     // two images that swap roles each frame: this frame's write is next frame's read
+  Persistent,  // kept in a PersistentStore across frames and graphs, re-made when its key changes
 };
 
 // Which of a history resource's two images an access means. Other resources only use Current.
 enum class HistorySlot : uint8_t { Current, Previous };
+
+// Which of a history resource's two images (0 or 1) plays `slot` in frame `frame`: they swap
+// roles every frame, "current" of frame f being image f % 2 and "previous" the other one.
+constexpr uint32_t history_image_index(uint64_t frame, HistorySlot slot) {
+  return static_cast<uint32_t>((frame + (slot == HistorySlot::Previous ? 1 : 0)) % 2);
+}
 
 struct ImageHandle {
   uint32_t index = UINT32_MAX;
@@ -72,6 +83,9 @@ struct ResourceDecl {
   // Imported only: the contents are thrown away at every frame's first use (a swapchain image,
   // a different one each frame), so that use starts from an undefined layout.
   bool discard_each_frame = false;
+  // Persistent only: what the contents are made from (see the top of this file). The resource
+  // is an output whose final_access is the state it rests in between frames and graphs.
+  std::string key;
   bool output = false;                 // keeps its writers alive
   std::optional<Access> final_access;  // transition to this at the end of every frame
 };
@@ -98,7 +112,6 @@ struct PassDecl {
   std::vector<AccessDecl> accesses;
   std::function<void(PassContext&)> execute;
   bool side_effect = false;
-  bool run_once = false;
   std::string shader;       // compute shader by name; empty for passes recording their own
   uint32_t push_bytes = 0;  // sizeof the push-constant struct, 0 for none
   const std::type_info* push_type = nullptr;  // that struct, when declared with push<T>()
@@ -150,7 +163,6 @@ class PassBuilder {
   PassBuilder& transfer_dst(BufferHandle buffer);
 
   PassBuilder& side_effect();
-  PassBuilder& run_once();
   PassBuilder& execute(std::function<void(PassContext&)> callback);
 
  private:
@@ -174,6 +186,11 @@ class RenderGraph {
   ImageHandle import_swapchain_image(std::string name, const ImageDesc& desc);
   BufferHandle import_buffer(std::string name, const BufferDesc& desc,
                              std::optional<Access> state = std::nullopt);
+  // An image kept in the PersistentStore under `name`. `key` names everything its producing
+  // passes (the passes that write it, declared before any reader) compute it from; it rests in
+  // `resting` (transitioned to at the end of every frame) between frames and graphs.
+  ImageHandle create_persistent_image(std::string name, const ImageDesc& desc, std::string key,
+                                      Access resting = Access::SampledRead);
 
   // Marks a result the frame exists to produce; `final_access` (HostRead for readback buffers,
   // Present for swapchain images, SampledRead for textures other graphs sample) is transitioned
@@ -186,6 +203,8 @@ class RenderGraph {
   const std::vector<PassDecl>& passes() const { return passes_; }
   const std::vector<ResourceDecl>& resources() const { return resources_; }
   const ResourceDecl& resource(uint32_t index) const { return resources_.at(index); }
+  // Whether the pass writes a persistent image, i.e. runs only when one is out of date.
+  bool is_producer(uint32_t pass) const;
   // Pass index by name, or -1.
   int find_pass(const std::string& name) const;
   int find_resource(const std::string& name) const;

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "graph/resource_desc.h"
 #include "io/atomic_file.h"
+#include "vk/image_desc.h"
 
 namespace nimbus {
 

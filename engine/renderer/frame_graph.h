@@ -29,8 +29,9 @@ struct FrameGraph {
 };
 
 // Adds frame-parameter upload, sky, cloud trace, reprojection (temporal) or accumulation (not),
-// god rays, composite and tonemapping. The cloud textures must be written (or imported as
-// sampled) before. Needs no GPU: the GPU graph creates the pipelines when it is built.
+// god rays, composite and tonemapping. The cloud textures (persistent images, see
+// cloud_textures.h) must be declared, with their producers, before. Needs no GPU: the GPU graph
+// creates the pipelines when it is built.
 FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
                              const CloudTextureHandles& textures);
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/renderer.h"
+#include "timing/profile_result.h"
 
 namespace nimbus {
 

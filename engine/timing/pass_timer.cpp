@@ -8,9 +8,10 @@
 
 namespace nimbus {
 
-PassTimer::PassTimer(const Context& context, uint32_t max_passes, uint32_t ring)
+PassTimer::PassTimer(const Context& context, std::vector<std::string> pass_names, uint32_t ring)
     : context_(context),
-      capacity_(max_passes + 1),
+      pass_names_(std::move(pass_names)),
+      capacity_(static_cast<uint32_t>(pass_names_.size()) + 1),
       period_ns_(context.properties().limits.timestampPeriod),
       slots_(ring) {
   for (size_t i = 0; i < slots_.size(); ++i) {
@@ -32,24 +33,21 @@ double PassTimer::host_ms() const {
       .count();
 }
 
-GpuGraph::PassHook PassTimer::hook(const GpuGraph& graph) {
-  graph_ = &graph;
-  return [this](VkCommandBuffer cmd, uint32_t pass, bool begin) {
-    Slot& slot = slots_[current_];
-    if (begin) {
-      pass_start_ = std::chrono::steady_clock::now();
-      return;
-    }
-    if (slot.timestamps >= capacity_) throw std::logic_error("PassTimer: more passes than planned");
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot.pool, slot.timestamps++);
-    PassTiming t;
-    t.pass = pass;
-    t.name = graph_->graph().passes()[pass].name;
-    t.cpu_record_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pass_start_)
-            .count();
-    slot.timing.passes.push_back(std::move(t));
-  };
+void PassTimer::begin_pass() {
+  pass_start_ = std::chrono::steady_clock::now();
+}
+
+void PassTimer::end_pass(VkCommandBuffer cmd, uint32_t pass) {
+  Slot& slot = slots_[current_];
+  if (slot.timestamps >= capacity_) throw std::logic_error("PassTimer: more passes than planned");
+  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot.pool, slot.timestamps++);
+  PassTiming t;
+  t.pass = pass;
+  t.name = pass_names_.at(pass);
+  t.cpu_record_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pass_start_)
+          .count();
+  slot.timing.passes.push_back(std::move(t));
 }
 
 void PassTimer::begin_frame(VkCommandBuffer cmd, uint64_t frame) {

@@ -15,8 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "graph/gpu_graph.h"
-
 namespace nimbus {
 
 class Context;
@@ -39,13 +37,16 @@ struct FrameTiming {
 
 class PassTimer {
  public:
-  PassTimer(const Context& context, uint32_t max_passes, uint32_t ring = 3);
+  // `pass_names`: every pass the frames may record, by index (the names timings carry).
+  PassTimer(const Context& context, std::vector<std::string> pass_names, uint32_t ring = 3);
   ~PassTimer();
   PassTimer(const PassTimer&) = delete;
   PassTimer& operator=(const PassTimer&) = delete;
 
-  // Hook for GpuGraph::set_pass_hook: timestamps and CPU record times of `graph`'s passes.
-  GpuGraph::PassHook hook(const GpuGraph& graph);
+  // Around recording pass `pass` into `cmd` (from the render graph's pass hook): its CPU record
+  // time and the timestamp after it.
+  void begin_pass();
+  void end_pass(VkCommandBuffer cmd, uint32_t pass);
 
   // Around recording one frame into `cmd`. end_frame returns nothing yet: results arrive in
   // collect() once the GPU has finished that frame.
@@ -71,7 +72,7 @@ class PassTimer {
   void harvest();  // moves finished frames' timings into ready_
 
   const Context& context_;
-  const GpuGraph* graph_ = nullptr;
+  std::vector<std::string> pass_names_;
   std::vector<FrameTiming> ready_;
   uint32_t capacity_;
   double period_ns_;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "graph/resource_desc.h"
 #include "vk/allocator.h"
+#include "vk/image_desc.h"
 
 namespace nimbus {
 
@@ -35,6 +35,7 @@ class Image {
   // A view of one mip level (storage images must be bound one level at a time).
   VkImageView mip_view(uint32_t level) const;
   const ImageDesc& desc() const { return desc_; }
+  VkImageUsageFlags usage() const { return usage_; }
   const std::string& name() const { return name_; }
   VkImageSubresourceRange range() const;
 

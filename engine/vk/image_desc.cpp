@@ -1,4 +1,4 @@
-#include "graph/resource_desc.h"
+#include "vk/image_desc.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,5 +1,5 @@
-// What the render graph knows about a resource before any GPU object exists: enough to plan
-// barriers, lifetimes and memory, and to create the resource later.
+// The shape of an image or buffer before any GPU object exists: what vk/resources.h creates
+// them from, and what the render graph plans barriers, lifetimes and memory with.
 #pragma once
 
 #include <vulkan/vulkan.h>

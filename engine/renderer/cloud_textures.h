@@ -1,0 +1,36 @@
+// The cloud model's persistent textures in a frame's graph: the noise volumes (baked, or uploaded
+// from the files `nimbus bake-noise` saves) and the weather map (generated from the scene's
+// weather.* keys, or uploaded from the image the scene names). Each is a persistent image keyed
+// by what it is made from, so a store that already holds it skips the pass that makes it.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "io/scene.h"
+#include "passes/passes.h"
+#include "renderer/host_buffers.h"
+
+namespace nimbus {
+
+// The three noise files of a folder, in CloudTextureHandles order.
+const std::vector<std::string>& noise_file_names();
+
+// Noise volumes loaded from a folder (every mip level, level 0 first); empty: bake them.
+struct NoiseFiles {
+  std::vector<std::vector<uint8_t>> volumes;  // base, detail, 2D
+};
+// Throws IoError naming the file when one is missing, truncated or of the wrong size.
+NoiseFiles load_noise_files(const std::filesystem::path& dir);
+
+// The noise volumes: baked, or uploaded from `files` through staging buffers in `buffers`.
+CloudTextureHandles add_noise_textures(RenderGraph& graph, const NoiseFiles& files,
+                                       HostBuffers& buffers);
+
+// The noise volumes and the weather map. Throws IoError when the scene's weather image cannot be
+// read.
+CloudTextureHandles add_cloud_textures(RenderGraph& graph, const Scene& scene,
+                                       const NoiseFiles& files, HostBuffers& buffers);
+
+}  // namespace nimbus

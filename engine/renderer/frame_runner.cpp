@@ -1,0 +1,68 @@
+#include "renderer/frame_runner.h"
+
+#include "vk/context.h"
+
+namespace nimbus {
+
+FrameRunner::FrameRunner(const Context& context, Allocator& allocator, const Samplers& samplers,
+                         PipelineCache& pipelines, PersistentStore& store)
+    : context_(context),
+      allocator_(allocator),
+      samplers_(samplers),
+      pipelines_(pipelines),
+      store_(store),
+      commands_(context) {}
+
+FrameRunner::~FrameRunner() {
+  reset();
+}
+
+void FrameRunner::reset() {
+  if (!gpu_) return;
+  vkDeviceWaitIdle(context_.device());
+  timer_.reset();
+  gpu_.reset();
+  buffers_.reset();
+}
+
+void FrameRunner::build(RenderGraph graph, HostBuffers buffers, const RunnerOptions& options,
+                        const std::function<void(GpuGraph&)>& bind) {
+  reset();
+  auto gpu = std::make_unique<GpuGraph>(context_, allocator_, samplers_, pipelines_,
+                                        std::move(graph), &store_);
+  buffers_ = std::make_unique<HostBuffers>(std::move(buffers));
+  buffers_->bind(*gpu);
+  if (bind) bind(*gpu);
+  gpu->build({.aliasing = options.aliasing});
+  if (options.timing) {
+    std::vector<std::string> names;
+    for (const PassDecl& p : gpu->graph().passes()) names.push_back(p.name);
+    timer_ = std::make_unique<PassTimer>(context_, std::move(names));
+    gpu->set_pass_hook([timer = timer_.get()](VkCommandBuffer cmd, uint32_t pass, bool begin) {
+      begin ? timer->begin_pass() : timer->end_pass(cmd, pass);
+    });
+  }
+  gpu_ = std::move(gpu);
+  frame_ = 0;
+}
+
+double FrameRunner::run_frame(VkSemaphore wait, VkSemaphore signal) {
+  VkCommandBuffer cmd = commands_.begin();
+  if (timer_) timer_->begin_frame(cmd, frame_);
+  gpu_->record(cmd, frame_);
+  if (timer_) timer_->end_frame(cmd);
+  const double submit_ms = timer_ ? timer_->submitted() : 0;
+  commands_.submit_and_wait(wait, signal);
+  ++frame_;
+  return timer_ ? timer_->host_ms() - submit_ms : 0;
+}
+
+std::vector<FrameTiming> FrameRunner::collect_timings() {
+  return timer_ ? timer_->collect() : std::vector<FrameTiming>{};
+}
+
+std::string FrameRunner::plan_text() const {
+  return describe(gpu_->graph(), gpu_->plan());
+}
+
+}  // namespace nimbus
