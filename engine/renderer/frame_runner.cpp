@@ -1,5 +1,7 @@
 #include "renderer/frame_runner.h"
 
+#include <chrono>
+
 #include "vk/context.h"
 
 namespace nimbus {
@@ -51,10 +53,12 @@ double FrameRunner::run_frame(VkSemaphore wait, VkSemaphore signal) {
   if (timer_) timer_->begin_frame(cmd, frame_);
   gpu_->record(cmd, frame_);
   if (timer_) timer_->end_frame(cmd);
-  const double submit_ms = timer_ ? timer_->submitted() : 0;
+  if (timer_) timer_->submitted();
+  const auto submitted = std::chrono::steady_clock::now();
   commands_.submit_and_wait(wait, signal);
   ++frame_;
-  return timer_ ? timer_->host_ms() - submit_ms : 0;
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted)
+      .count();
 }
 
 std::vector<FrameTiming> FrameRunner::collect_timings() {
