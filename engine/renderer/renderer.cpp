@@ -107,7 +107,7 @@ void Renderer::save_noise(const fs::path& dir) {
   const ImageHandle images[3] = {t.base, t.detail, t.noise2d};
   BufferHandle downloads[3];
   for (int i = 0; i < 3; ++i) {
-    const ResourceDecl& image = graph.resource(images[i].index);
+    const ResourceDecl image = graph.resource(images[i].index);  // a copy: readback adds one
     downloads[i] =
         buffers.readback(graph, image.name + " download", packed_mip_chain_bytes(image.image));
     add_download_pass(graph, "download " + image.name, images[i], downloads[i]);
