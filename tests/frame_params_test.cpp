@@ -142,3 +142,42 @@ TEST(DebugViews, NamesFollowTheShaderValues) {
 
 }  // namespace
 }  // namespace nimbus
+
+namespace nimbus {
+namespace {
+
+// FrameParams.keys holds every Number, Integer and Switch key, in table order, each in its own
+// field: set each key alone to a distinctive value and find it at that key's place.
+TEST(FrameParams, SceneKeysBlockHoldsEveryKeyInTableOrder) {
+  size_t index = 0;
+  for (const SceneKey& key : scene_keys()) {
+    if (key.type == SceneKeyType::Text) continue;
+    Scene s = scene_defaults();
+    float expected;
+    if (key.type == SceneKeyType::Switch) {
+      bool* field = scene_switch(s, key.key);
+      ASSERT_NE(field, nullptr) << key.key;
+      *field = !*field;
+      expected = *field ? 1.0f : 0.0f;
+    } else {
+      float* field = scene_number(s, key.key);
+      ASSERT_NE(field, nullptr) << key.key;
+      *field = expected = static_cast<float>(key.min + (key.max - key.min) * 0.375);
+    }
+    const gpu::SceneKeys keys = make_scene_keys(s);
+    const gpu::SceneKeys defaults = make_scene_keys(scene_defaults());
+    const auto* values = reinterpret_cast<const float*>(&keys);
+    const auto* default_values = reinterpret_cast<const float*>(&defaults);
+    EXPECT_EQ(values[index], expected) << key.key << " is not field " << index;
+    for (size_t other = 0; other < sizeof(gpu::SceneKeys) / sizeof(float); ++other) {
+      if (other != index) {
+        EXPECT_EQ(values[other], default_values[other]) << key.key << " also changed " << other;
+      }
+    }
+    ++index;
+  }
+  EXPECT_EQ((index * sizeof(float) + 15) & ~size_t(15), sizeof(gpu::SceneKeys));
+}
+
+}  // namespace
+}  // namespace nimbus

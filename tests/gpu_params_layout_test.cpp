@@ -5,6 +5,10 @@
 #include <gtest/gtest.h>
 #include <nimbus_shaders.h>
 
+#include <cstddef>
+
+#include "shared/gpu_params.h"
+
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -70,6 +74,15 @@ std::vector<uint32_t> member_offsets(const Module& m, uint32_t type) {
   return out;
 }
 
+// SceneKeys is generated from the key table (no NIMBUS_OFFSET lines): its C++ offsets, in order.
+std::vector<uint32_t> scene_key_offsets() {
+  std::vector<uint32_t> out;
+#define NIMBUS_GPU_KEY(name, path) out.push_back(offsetof(nimbus::gpu::SceneKeys, name));
+  NIMBUS_GPU_SCENE_KEYS
+#undef NIMBUS_GPU_KEY
+  return out;
+}
+
 class FrameParamsLayout : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(FrameParamsLayout, SpirvOffsetsAreTheAssertedOnes) {
@@ -91,6 +104,10 @@ TEST_P(FrameParamsLayout, SpirvOffsetsAreTheAssertedOnes) {
   for (size_t i = 0; i < members.size(); ++i) {
     if (!m.struct_members.count(members[i])) continue;  // a scalar
     const std::string& block = a.frame_member_types[i];
+    if (block == "SceneKeys") {
+      EXPECT_EQ(member_offsets(m, members[i]), scene_key_offsets()) << GetParam() << ": keys";
+      continue;
+    }
     ASSERT_TRUE(a.offsets.count(block)) << block << " has no NIMBUS_OFFSET lines";
     EXPECT_EQ(member_offsets(m, members[i]), a.offsets.at(block))
         << GetParam() << ": FrameParams member " << i << " (" << block << ")";

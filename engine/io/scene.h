@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scene_table.h"
+#include "shared/scene_table.h"
 
 namespace nimbus {
 

@@ -136,7 +136,16 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.width = width;
   p.height = height;
   p.frame = static_cast<uint32_t>(frame);
+  p.keys = make_scene_keys(scene);
   return p;
+}
+
+gpu::SceneKeys make_scene_keys(const Scene& scene) {
+  gpu::SceneKeys keys{};
+#define NIMBUS_GPU_KEY(name, path) keys.name = static_cast<float>(scene.path);
+  NIMBUS_GPU_SCENE_KEYS
+#undef NIMBUS_GPU_KEY
+  return keys;
 }
 
 void link_previous(gpu::FrameParams& p, const gpu::FrameParams* previous) {

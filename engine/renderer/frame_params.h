@@ -17,6 +17,9 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
 
 // Copies the camera and wind of the frame before (as it was rendered) into `params`, and marks
 // the history valid; without a previous frame, the history is marked invalid.
+// Every Number, Integer and Switch key of `scene` as FrameParams.keys holds it.
+gpu::SceneKeys make_scene_keys(const Scene& scene);
+
 void link_previous(gpu::FrameParams& params, const gpu::FrameParams* previous);
 
 gpu::WeatherParams make_weather_params(const Scene& scene, uint32_t size);

@@ -27,6 +27,8 @@
 #define NIMBUS_UINT_CONSTANT(name, value) const uint name = value;
 #endif
 
+#include "shared/scene_table.h"
+
 // ---- lists shared by the shaders and the program ---------------------------------------------
 // Each list is written once, here; the constants below and the C++ tables (the scene switches
 // and debug view names, renderer/frame_params.h) are generated from it.
@@ -321,6 +323,31 @@ NIMBUS_OFFSET(GodRaysBlock, sun_uv, 16)
 NIMBUS_OFFSET(GodRaysBlock, pad0, 24)
 NIMBUS_OFFSET(GodRaysBlock, pad1, 28)
 
+// Every Number, Integer and Switch scene key as the scene file has it (a switch as 0 or 1), under
+// its flattened name: `clouds.coverage` is `keys.clouds_coverage`, `time_s` is `keys.time_s`.
+// Generated from the key table, so a shader that needs a key as-is reads it here with no C++
+// change; the blocks above carry what the CPU derives (units, directions, colours). Scalars only:
+// std140 packs them at 4-byte steps in table order, and the block is padded to 16 bytes.
+//
+// NIMBUS_GPU_SCENE_KEYS expands NIMBUS_GPU_KEY(name, path) once per such key, `path` being the
+// Scene member (clouds.coverage): the struct below, its C++ fill (renderer/frame_params.cpp) and
+// the layout test define NIMBUS_GPU_KEY and expand it. (No variadic macros: GLSL has none.)
+#define NIMBUS_GPU_KEY_AS_Number(name, path) NIMBUS_GPU_KEY(name, path)
+#define NIMBUS_GPU_KEY_AS_Integer(name, path) NIMBUS_GPU_KEY(name, path)
+#define NIMBUS_GPU_KEY_AS_Switch(name, path) NIMBUS_GPU_KEY(name, path)
+#define NIMBUS_GPU_KEY_AS_Text(name, path)
+#define NIMBUS_GPU_KEY_ROW(group, member, Type, label, unit, lo, hi, def, meaning) \
+  NIMBUS_GPU_KEY_AS_##Type(group##_##member, group.member)
+#define NIMBUS_GPU_KEY_ROW_TOP(group, member, Type, label, unit, lo, hi, def, meaning) \
+  NIMBUS_GPU_KEY_AS_##Type(member, member)
+#define NIMBUS_GPU_KEY_GROUP(group, Struct, title) NIMBUS_SCENE_KEYS_##group(NIMBUS_GPU_KEY_ROW)
+#define NIMBUS_GPU_KEY_TOP(group, title) NIMBUS_SCENE_KEYS_##group(NIMBUS_GPU_KEY_ROW_TOP)
+#define NIMBUS_GPU_SCENE_KEYS NIMBUS_SCENE_GROUPS(NIMBUS_GPU_KEY_GROUP, NIMBUS_GPU_KEY_TOP)
+
+#define NIMBUS_GPU_KEY(name, path) float name;
+NIMBUS_BLOCK(SceneKeys) { NIMBUS_GPU_SCENE_KEYS };
+#undef NIMBUS_GPU_KEY
+
 struct FrameParams {
   CameraBlock camera;
   CameraBlock prev_camera;  // kept from when the previous frame was rendered, for reprojection
@@ -343,8 +370,9 @@ struct FrameParams {
   uint pad0;
   uint pad1;
   uint pad2;
+  SceneKeys keys;  // last, so adding a key moves no other field
 };
-NIMBUS_SIZE(FrameParams, 480)
+NIMBUS_SIZE(FrameParams, 480 + sizeof(SceneKeys))
 NIMBUS_OFFSET(FrameParams, camera, 0)
 NIMBUS_OFFSET(FrameParams, prev_camera, 64)
 NIMBUS_OFFSET(FrameParams, sun, 128)
@@ -366,6 +394,7 @@ NIMBUS_OFFSET(FrameParams, frame, 464)
 NIMBUS_OFFSET(FrameParams, pad0, 468)
 NIMBUS_OFFSET(FrameParams, pad1, 472)
 NIMBUS_OFFSET(FrameParams, pad2, 476)
+NIMBUS_OFFSET(FrameParams, keys, 480)
 
 // Work counted by the cloud pass (storage buffer), to check what each optimisation saves.
 struct CloudCounters {

@@ -1,7 +1,9 @@
 // The scene key table: one row per key a scene file (or `--set`) may set. Everything else about
-// a key is generated from its row: the Scene member (scene.h), the loader with its default and
+// a key is generated from its row: the Scene member (io/scene.h), the loader with its default and
 // range check, the JSON save, the `nimbus scene-keys` Markdown (docs/scenes.md), the demo's
-// widget and the `--set key=value` override (scene.cpp).
+// widget, the `--set key=value` override (io/scene.cpp), and the key's raw value in the shaders'
+// FrameParams.keys (gpu_params.h: `f.keys.clouds_coverage`). It lives beside the shaders because
+// GLSL includes it too; it is macros only, which both preprocessors read.
 //
 // A row is
 //   X(group, member, Type, "label", "unit", min, max, default, "meaning")
@@ -12,7 +14,8 @@
 // - min, max: the range the renderer handles sensibly (checked on load), default inside it;
 // - meaning: one line for the docs and the demo's tooltip.
 // Rows of a group are in documentation order; NIMBUS_SCENE_GROUPS orders the groups.
-#pragma once
+#ifndef NIMBUS_SCENE_TABLE_H  // not #pragma once: GLSL includes this file too
+#define NIMBUS_SCENE_TABLE_H
 
 // clang-format off
 #define NIMBUS_SCENE_KEYS_camera(X) \
@@ -138,3 +141,5 @@
   GROUP(god_rays, GodRays, "God rays") \
   GROUP(tonemap, Tonemap, "Tonemap")
 // clang-format on
+
+#endif
