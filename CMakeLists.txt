@@ -44,60 +44,27 @@ nimbus_add_shader_library(nimbus_shaders NAMESPACE nimbus::shaders
 file(GLOB NIMBUS_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
 nimbus_embed_text(nimbus_scenes NAMESPACE nimbus::scenes FILES ${NIMBUS_SCENE_FILES})
 
-# ---- engine: everything but main(), so tests link the same code ------------------------------
-add_library(nimbus_engine STATIC
-  engine/vk/check.cpp
-  engine/vk/context.cpp
-  engine/vk/allocator.cpp
-  engine/vk/resources.cpp
-  engine/vk/compute_pipeline.cpp
-  engine/vk/commands.cpp
-  engine/vk/descriptor_arena.cpp
-  engine/graph/access.cpp
-  engine/vk/image_desc.cpp
-  engine/graph/render_graph.cpp
-  engine/graph/plan.cpp
-  engine/graph/gpu_graph.cpp
-  engine/graph/shader_reflection.cpp
-  engine/graph/shader_check.cpp
-  engine/graph/persistent_store.cpp
-  engine/io/atomic_file.cpp
-  engine/io/image_writer.cpp
-  engine/io/scene.cpp
-  engine/io/texture_files.cpp
-  engine/renderer/frame_graph.cpp
-  engine/renderer/frame_params.cpp
-  engine/renderer/renderer.cpp
-  engine/renderer/cloud_textures.cpp
-  engine/renderer/frame_runner.cpp
-  engine/renderer/host_buffers.cpp
-  engine/timing/pass_timer.cpp
-  engine/timing/capture_files.cpp
-  passes/noise_bake_pass.cpp
-  passes/texture_transfer_pass.cpp
-  passes/weather_pass.cpp
-  passes/frame_params_pass.cpp
-  passes/sky_pass.cpp
-  passes/cloud_trace_pass.cpp
-  passes/reprojection_pass.cpp
-  passes/god_rays_pass.cpp
-  passes/composite_pass.cpp
-  passes/accumulate_pass.cpp
-  passes/tonemap_pass.cpp
-  passes/readback_pass.cpp
-  passes/present_pass.cpp
-  engine/window/window.cpp
-  engine/ui/scene_panel.cpp
-  engine/ui/ui_layer.cpp)
-target_include_directories(nimbus_engine PUBLIC
-  ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
-target_link_libraries(nimbus_engine PUBLIC
-  Vulkan::Vulkan glm::glm OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::STB
-  glfw PkgConfig::IMGUI nimbus_shaders nimbus_scenes)
+# ---- the layers, lowest first (docs/architecture.md draws them) -----------------------------
+# Each is a library of the .cpp files in its folders; a layer may include only the layers it
+# USES and theirs (cmake/NimbusLayers.cmake enforces it with per-layer include trees).
+include(NimbusLayers)
+nimbus_layer(shared DIRS shaders/shared LIBS glm::glm)
+nimbus_layer(vk DIRS engine/vk LIBS Vulkan::Vulkan glm::glm)
+nimbus_layer(graph DIRS engine/graph USES vk LIBS nlohmann_json::nlohmann_json)
+nimbus_layer(io DIRS engine/io USES vk shared
+  LIBS OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::STB nimbus_scenes)
+nimbus_layer(timing DIRS engine/timing USES io vk shared LIBS nlohmann_json::nlohmann_json)
+nimbus_layer(passes DIRS passes USES graph shared)
+nimbus_layer(renderer DIRS engine/renderer USES passes io timing LIBS nimbus_shaders)
+nimbus_layer(window DIRS engine/window USES vk LIBS glfw)
+nimbus_layer(ui DIRS engine/ui USES renderer window LIBS PkgConfig::IMGUI)
 
-add_executable(nimbus engine/app/main.cpp engine/app/render_command.cpp
-  engine/app/profile_command.cpp engine/app/bench_command.cpp engine/app/demo_command.cpp)
-target_link_libraries(nimbus PRIVATE nimbus_engine CLI11::CLI11)
+file(GLOB NIMBUS_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/app/*.cpp)
+list(FILTER NIMBUS_APP_SOURCES EXCLUDE REGEX "/sanitizer_options\\.cpp$")
+add_executable(nimbus ${NIMBUS_APP_SOURCES})
+nimbus_use_layers(nimbus ui)
+_nimbus_include_tree(nimbus nimbus-app engine/app)
+target_link_libraries(nimbus PRIVATE CLI11::CLI11)
 if(NIMBUS_SANITIZE)
   target_sources(nimbus PRIVATE engine/app/sanitizer_options.cpp)
 endif()

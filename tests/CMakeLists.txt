@@ -6,12 +6,15 @@ nimbus_add_shader_library(nimbus_test_shaders NAMESPACE nimbus::test_shaders
   SOURCES ${NIMBUS_TEST_SHADER_SOURCES}
   INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 
-# nimbus_test(<name> [GPU] <sources...>)
-# Every GPU test runs with validation and synchronization validation; a message fails the test.
+# nimbus_test(<name> [GPU] LAYERS <layers...> SOURCES <sources...>)
+# LAYERS: the layers the test may include and links (and those below them), so a GPU-free test
+# of the graph links neither GLFW nor Dear ImGui. Every GPU test runs with validation and
+# synchronization validation; a message fails the test.
 function(nimbus_test name)
-  cmake_parse_arguments(ARG "GPU" "" "" ${ARGN})
-  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE nimbus_engine nimbus_test_shaders GTest::gtest GTest::gtest_main)
+  cmake_parse_arguments(ARG "GPU" "" "LAYERS;SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  nimbus_use_layers(${name} ${ARG_LAYERS})
+  target_link_libraries(${name} PRIVATE nimbus_test_shaders GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
   target_compile_definitions(${name} PRIVATE
     NIMBUS_BINARY="$<TARGET_FILE:nimbus>"
@@ -24,23 +27,43 @@ function(nimbus_test name)
                        NO_PRETTY_VALUES)
 endfunction()
 
-nimbus_test(graph_plan_test graph_plan_test.cpp)
-nimbus_test(shader_bindings_test shader_bindings_test.cpp)
-nimbus_test(gpu_graph_test GPU gpu_graph_test.cpp)
-nimbus_test(scene_test scene_test.cpp)
-nimbus_test(cloud_math_test cloud_math_test.cpp)
-nimbus_test(frame_params_test frame_params_test.cpp)
-nimbus_test(gpu_params_layout_test gpu_params_layout_test.cpp)
+nimbus_test(graph_plan_test LAYERS graph SOURCES graph_plan_test.cpp)
+nimbus_test(shader_bindings_test LAYERS renderer SOURCES shader_bindings_test.cpp)
+nimbus_test(gpu_graph_test GPU LAYERS graph shared SOURCES gpu_graph_test.cpp)
+nimbus_test(scene_test LAYERS io SOURCES scene_test.cpp)
+nimbus_test(cloud_math_test LAYERS shared SOURCES cloud_math_test.cpp)
+nimbus_test(frame_params_test LAYERS renderer SOURCES frame_params_test.cpp)
+nimbus_test(gpu_params_layout_test LAYERS shared SOURCES gpu_params_layout_test.cpp)
 target_link_libraries(gpu_params_layout_test PRIVATE nimbus_shaders)
-nimbus_test(scene_panel_test scene_panel_test.cpp)
-nimbus_test(render_test GPU render_test.cpp)
-nimbus_test(temporal_test GPU temporal_test.cpp)
-nimbus_test(profile_test GPU profile_test.cpp)
-nimbus_test(demo_test GPU demo_test.cpp)
+nimbus_test(scene_panel_test LAYERS ui SOURCES scene_panel_test.cpp)
+nimbus_test(render_test GPU LAYERS renderer SOURCES render_test.cpp)
+nimbus_test(temporal_test GPU LAYERS renderer SOURCES temporal_test.cpp)
+nimbus_test(profile_test GPU LAYERS renderer SOURCES profile_test.cpp)
+nimbus_test(demo_test GPU LAYERS io SOURCES demo_test.cpp)
 add_dependencies(demo_test nimbus)
 add_dependencies(profile_test nimbus)
-nimbus_test(image_writer_test image_writer_test.cpp)
-nimbus_test(cli_test GPU cli_test.cpp)
+nimbus_test(image_writer_test LAYERS io SOURCES image_writer_test.cpp)
+nimbus_test(cli_test GPU LAYERS io SOURCES cli_test.cpp)
 add_dependencies(cli_test nimbus)
-nimbus_test(frame_plan_test GPU frame_plan_test.cpp)
+nimbus_test(frame_plan_test GPU LAYERS io SOURCES frame_plan_test.cpp)
 add_dependencies(frame_plan_test nimbus)
+
+# ---- layering: what the build enforces, checked ----------------------------------------------
+# A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.
+# The second test is the control: the same probe sees vk itself.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/layer_probe_up.cpp "#include \"renderer/renderer.h\"\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/layer_probe_own.cpp "#include \"vk/image_desc.h\"\n")
+add_test(NAME Layers.VkCannotIncludeTheRenderer
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${NIMBUS_LAYER_TREES}/vk
+          ${CMAKE_CURRENT_BINARY_DIR}/layer_probe_up.cpp)
+set_tests_properties(Layers.VkCannotIncludeTheRenderer PROPERTIES
+  PASS_REGULAR_EXPRESSION "renderer/renderer.h: No such file")
+add_test(NAME Layers.VkIncludesItself
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${NIMBUS_LAYER_TREES}/vk
+          ${CMAKE_CURRENT_BINARY_DIR}/layer_probe_own.cpp)
+# The GPU-free tests of the graph and the scene files contain no Dear ImGui code (Debian's libimgui
+# is static) and import no GLFW symbol; the panel test, which draws ImGui, is the control that nm
+# sees them.
+add_test(NAME Layers.GpuFreeTestsLinkNoWindowOrUiLibrary
+  COMMAND sh -c "nm -C \"$1\" | grep -q 'ImGui::' && ! nm -C \"$2\" \"$3\" | grep -E 'ImGui::| glfw'"
+          sh $<TARGET_FILE:scene_panel_test> $<TARGET_FILE:graph_plan_test> $<TARGET_FILE:scene_test>)

@@ -12,6 +12,7 @@
 #include "image_compare.h"
 #include "io/image_writer.h"
 #include "io/texture_files.h"
+#include "passes/noise_bake_pass.h"
 #include "renderer/renderer.h"
 
 namespace nimbus {

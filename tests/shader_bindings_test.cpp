@@ -10,6 +10,8 @@
 #include <set>
 
 #include "graph/shader_check.h"
+#include "passes/noise_bake_pass.h"
+#include "passes/weather_pass.h"
 #include "renderer/frame_graph.h"
 #include "renderer/renderer.h"
 

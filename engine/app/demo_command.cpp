@@ -12,6 +12,8 @@
 
 #include "app/commands.h"
 #include "io/image_writer.h"
+#include "passes/present_pass.h"
+#include "passes/readback_pass.h"
 #include "renderer/frame_params.h"
 #include "renderer/renderer.h"
 #include "timing/capture_files.h"

@@ -1,6 +1,9 @@
 #include "renderer/cloud_textures.h"
 
 #include "io/texture_files.h"
+#include "passes/noise_bake_pass.h"
+#include "passes/texture_transfer_pass.h"
+#include "passes/weather_pass.h"
 #include "renderer/frame_params.h"
 
 namespace nimbus {

@@ -1,5 +1,13 @@
 #include "renderer/frame_graph.h"
 
+#include "passes/accumulate_pass.h"
+#include "passes/cloud_trace_pass.h"
+#include "passes/composite_pass.h"
+#include "passes/frame_params_pass.h"
+#include "passes/god_rays_pass.h"
+#include "passes/reprojection_pass.h"
+#include "passes/sky_pass.h"
+#include "passes/tonemap_pass.h"
 #include "renderer/frame_params.h"
 
 namespace nimbus {

@@ -4,6 +4,8 @@
 
 #include "io/texture_files.h"
 #include "nimbus_shaders.h"
+#include "passes/readback_pass.h"
+#include "passes/texture_transfer_pass.h"
 #include "vk/context.h"
 
 namespace nimbus {

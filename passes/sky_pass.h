@@ -1,10 +1,17 @@
+// The sky: atmosphere, sun disc, ground and cirrus.
+// One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
+// and calls it; docs/adding-a-pass.md walks through a new one.
+#pragma once
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
 namespace nimbus {
 
-ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
-                         const CloudTextureHandles& textures, uint32_t width, uint32_t height) {
+// Sky, sun disc, ground and cirrus into a new HDR image.
+inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
+                                const CloudTextureHandles& textures, uint32_t width,
+                                uint32_t height) {
   ImageHandle sky = graph.create_image(
       "sky", {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   graph.add_pass("sky")

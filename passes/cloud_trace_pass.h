@@ -1,17 +1,31 @@
+// The cloud march (clouds.comp) and the clearing of its work counters.
+// One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
+// and calls it; docs/adding-a-pass.md walks through a new one.
+#pragma once
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
 namespace nimbus {
 
-void add_clear_counters_pass(RenderGraph& graph, BufferHandle counters) {
+struct CloudTraceOutputs {
+  ImageHandle clouds;  // rgb in-scattered light, a = 1 - transmittance
+  ImageHandle depth;   // transmittance-weighted cloud distance (m), 0 where clear
+  ImageHandle debug;   // density, transmittance, steps, light optical depth
+};
+
+inline void add_clear_counters_pass(RenderGraph& graph, BufferHandle counters) {
   graph.add_pass("clear counters").transfer_dst(counters).execute([=](PassContext& ctx) {
     vkCmdFillBuffer(ctx.cmd(), ctx.buffer(counters).buffer(), 0, VK_WHOLE_SIZE, 0);
   });
 }
 
-CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle frame_params,
-                                       const CloudTextureHandles& textures, BufferHandle counters,
-                                       uint32_t width, uint32_t height, bool quarter_resolution) {
+// The cloud march at width x height, or (quarter_resolution) one pixel of every 2x2 block into
+// half-width, half-height images; adds its work to `counters` (see add_clear_counters_pass).
+inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle frame_params,
+                                              const CloudTextureHandles& textures,
+                                              BufferHandle counters, uint32_t width,
+                                              uint32_t height, bool quarter_resolution) {
   const uint32_t scale = quarter_resolution ? 2 : 1;
   const uint32_t w = (width + scale - 1) / scale, h = (height + scale - 1) / scale;
   const ImageDesc desc{.width = w, .height = h, .format = VK_FORMAT_R16G16B16A16_SFLOAT};

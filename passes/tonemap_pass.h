@@ -1,9 +1,15 @@
+// Tonemapping: exposure, Hable's filmic curve, sRGB encoding.
+// One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
+// and calls it; docs/adding-a-pass.md walks through a new one.
+#pragma once
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
 namespace nimbus {
 
-ImageHandle add_tonemap_pass(RenderGraph& graph, ImageHandle hdr, float exposure, bool raw) {
+// Exposure + Hable filmic + sRGB of `hdr` into a new RGBA8 image; `raw` skips the curve.
+inline ImageHandle add_tonemap_pass(RenderGraph& graph, ImageHandle hdr, float exposure, bool raw) {
   const ImageDesc hdr_desc = graph.resource(hdr.index).image;
   ImageHandle ldr = graph.create_image(
       "ldr",

@@ -1,9 +1,16 @@
+// God rays: crepuscular rays as a half-resolution radial blur toward the sun.
+// One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
+// and calls it; docs/adding-a-pass.md walks through a new one.
+#pragma once
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
 namespace nimbus {
 
-ImageHandle add_god_rays_pass(RenderGraph& graph, BufferHandle frame_params, ImageHandle clouds) {
+// Crepuscular rays from the full-resolution clouds, at half resolution.
+inline ImageHandle add_god_rays_pass(RenderGraph& graph, BufferHandle frame_params,
+                                     ImageHandle clouds) {
   const ImageDesc full = graph.resource(clouds.index).image;
   const ImageDesc desc{.width = (full.width + 1) / 2,
                        .height = (full.height + 1) / 2,

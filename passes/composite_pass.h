@@ -1,12 +1,18 @@
+// Composite: clouds over sky plus god rays, or a debug view.
+// One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
+// and calls it; docs/adding-a-pass.md walks through a new one.
+#pragma once
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
 namespace nimbus {
 
-ImageHandle add_composite_pass(RenderGraph& graph, ImageHandle sky, ImageHandle clouds,
-                               ImageHandle god_rays, ImageHandle cloud_debug,
-                               const CloudTextureHandles& textures, uint32_t debug_view,
-                               glm::vec3 god_ray_color) {
+// Full-resolution clouds over sky plus god rays, or a debug view, into a new HDR image.
+inline ImageHandle add_composite_pass(RenderGraph& graph, ImageHandle sky, ImageHandle clouds,
+                                      ImageHandle god_rays, ImageHandle cloud_debug,
+                                      const CloudTextureHandles& textures, uint32_t debug_view,
+                                      glm::vec3 god_ray_color) {
   const ImageDesc desc = graph.resource(sky.index).image;
   ImageHandle hdr = graph.create_image("composite", desc);
   graph.add_pass("composite")

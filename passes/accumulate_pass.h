@@ -1,9 +1,16 @@
+// Accumulation: the running mean of a static camera's frames (no temporal pipeline).
+// One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
+// and calls it; docs/adding-a-pass.md walks through a new one.
+#pragma once
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
 namespace nimbus {
 
-ImageHandle add_accumulate_pass(RenderGraph& graph, ImageHandle current, bool running_mean) {
+// Running mean over frames of `current` into a history image, which it returns; with
+// `running_mean` false (a moving camera) each frame replaces the last.
+inline ImageHandle add_accumulate_pass(RenderGraph& graph, ImageHandle current, bool running_mean) {
   const ImageDesc desc = graph.resource(current.index).image;
   ImageHandle history = graph.create_history_image("accumulated", desc);
   graph.add_pass("accumulate")

@@ -1,9 +1,15 @@
+// Presentation: the finished frame blitted into a swapchain image.
+// One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
+// and calls it; docs/adding-a-pass.md walks through a new one.
+#pragma once
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
 namespace nimbus {
 
-void add_present_pass(RenderGraph& graph, ImageHandle frame, ImageHandle swapchain_image) {
+// Blits the finished frame (tonemapped RGBA8) into the swapchain image for presentation.
+inline void add_present_pass(RenderGraph& graph, ImageHandle frame, ImageHandle swapchain_image) {
   const ImageDesc src = graph.resource(frame.index).image;
   const ImageDesc dst = graph.resource(swapchain_image.index).image;
   graph.add_pass("present blit")

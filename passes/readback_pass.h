@@ -1,10 +1,19 @@
+// Readbacks: an image or buffer copied into host-visible memory after the frame.
+// One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
+// and calls it; docs/adding-a-pass.md walks through a new one.
+#pragma once
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
 namespace nimbus {
 
-void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffer,
-                       std::function<bool()> wanted) {
+// Copies `image` (level 0) or `source` buffer into the imported host-visible `buffer` and marks
+// the buffer as the frame's output, read by the host after the frame.
+// `wanted`, when given, is asked at record time: the copy is skipped on frames it says no (the
+// demo's screenshots), while the graph's barriers around the pass stay as planned.
+inline void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffer,
+                              std::function<bool()> wanted = {}) {
   const ImageDesc desc = graph.resource(image.index).image;
   graph.mark_output(buffer, Access::HostRead);
   graph.add_pass("readback " + graph.resource(image.index).name)
@@ -21,7 +30,7 @@ void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle buffe
       });
 }
 
-void add_buffer_readback_pass(RenderGraph& graph, BufferHandle source, BufferHandle buffer) {
+inline void add_buffer_readback_pass(RenderGraph& graph, BufferHandle source, BufferHandle buffer) {
   const VkDeviceSize size = graph.resource(source.index).buffer.size;
   graph.mark_output(buffer, Access::HostRead);
   graph.add_pass("readback " + graph.resource(source.index).name)

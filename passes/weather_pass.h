@@ -1,9 +1,16 @@
+// The generated weather map (coverage, precipitation, type).
+// One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
+// and calls it; docs/adding-a-pass.md walks through a new one.
+#pragma once
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
 namespace nimbus {
 
-ImageHandle add_weather_pass(RenderGraph& graph, const gpu::WeatherParams& params) {
+// Generates the weather map (persistent "weather map", params.size square, keyed by `params`)
+// from tiling noise; returns it.
+inline ImageHandle add_weather_pass(RenderGraph& graph, const gpu::WeatherParams& params) {
   // The pass reads nothing but its push constants, so they are the key.
   ImageHandle weather = graph.create_persistent_image(
       "weather map",
