@@ -107,10 +107,10 @@ TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
         ++with_shader;
         used.insert(pass.shader);
       }
+      // Every pass with a shader was checked (which passes there are is pinned by the frame
+      // plan tests; here it only matters that none is skipped).
+      EXPECT_GT(with_shader, 0u);
       EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
-      // bake x3, mip chains 7 + 5, weather, sky, trace, god rays, composite, tonemap, and
-      // reprojection or accumulation
-      EXPECT_EQ(with_shader, 22u);
       EXPECT_EQ(graph.find_pass(temporal ? "reprojection" : "accumulate") >= 0, true);
     }
   // Together the graphs use every shader Nimbus ships, so every shader was checked.
