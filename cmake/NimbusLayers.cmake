@@ -56,9 +56,9 @@ function(nimbus_layer name)
     add_library(nimbus_${name} STATIC ${sources})
     _nimbus_layer_visible_dirs(${name} visible)
     _nimbus_include_tree(nimbus_${name} ${name} ${visible})
-    # PUBLIC: a layer's headers include its dependencies' headers, so its users need their
-    # libraries' include paths (Vulkan, glm, ...) too. The layer trees themselves stay PRIVATE.
-    target_link_libraries(nimbus_${name} PUBLIC ${used_targets} ${ARG_LIBS})
+    # PRIVATE: what a layer uses is its own business; static libraries still pass the link
+    # on. A target that includes a library's headers itself links that library itself.
+    target_link_libraries(nimbus_${name} PRIVATE ${used_targets} ${ARG_LIBS})
   else()
     add_library(nimbus_${name} INTERFACE)
     target_link_libraries(nimbus_${name} INTERFACE ${used_targets} ${ARG_LIBS})

@@ -14,7 +14,9 @@ function(nimbus_test name)
   cmake_parse_arguments(ARG "GPU" "" "LAYERS;SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   nimbus_use_layers(${name} ${ARG_LAYERS})
-  target_link_libraries(${name} PRIVATE nimbus_test_shaders GTest::gtest GTest::gtest_main)
+  # Tests read the images they check with stb and OpenEXR directly.
+  target_link_libraries(${name} PRIVATE nimbus_test_shaders GTest::gtest GTest::gtest_main
+                        PkgConfig::STB OpenEXR::OpenEXR)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
   target_compile_definitions(${name} PRIVATE
     NIMBUS_BINARY="$<TARGET_FILE:nimbus>"
@@ -29,6 +31,7 @@ endfunction()
 
 nimbus_test(graph_plan_test LAYERS graph SOURCES graph_plan_test.cpp)
 nimbus_test(shader_bindings_test LAYERS renderer SOURCES shader_bindings_test.cpp)
+target_link_libraries(shader_bindings_test PRIVATE nimbus_shaders)
 nimbus_test(gpu_graph_test GPU LAYERS graph shared SOURCES gpu_graph_test.cpp)
 nimbus_test(scene_test LAYERS io SOURCES scene_test.cpp)
 nimbus_test(cloud_math_test LAYERS shared SOURCES cloud_math_test.cpp)
@@ -36,6 +39,7 @@ nimbus_test(frame_params_test LAYERS renderer SOURCES frame_params_test.cpp)
 nimbus_test(gpu_params_layout_test LAYERS shared SOURCES gpu_params_layout_test.cpp)
 target_link_libraries(gpu_params_layout_test PRIVATE nimbus_shaders)
 nimbus_test(scene_panel_test LAYERS ui SOURCES scene_panel_test.cpp)
+target_link_libraries(scene_panel_test PRIVATE PkgConfig::IMGUI)
 nimbus_test(render_test GPU LAYERS renderer SOURCES render_test.cpp)
 nimbus_test(temporal_test GPU LAYERS renderer SOURCES temporal_test.cpp)
 nimbus_test(profile_test GPU LAYERS renderer SOURCES profile_test.cpp)
