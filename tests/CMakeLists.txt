@@ -30,6 +30,7 @@ function(nimbus_test name)
 endfunction()
 
 nimbus_test(graph_plan_test LAYERS graph SOURCES graph_plan_test.cpp)
+nimbus_test(plan_hazard_test LAYERS graph SOURCES plan_hazard_test.cpp)
 nimbus_test(shader_bindings_test LAYERS renderer SOURCES shader_bindings_test.cpp)
 target_link_libraries(shader_bindings_test PRIVATE nimbus_shaders)
 nimbus_test(gpu_graph_test GPU LAYERS graph shared SOURCES gpu_graph_test.cpp)
@@ -51,6 +52,10 @@ nimbus_test(cli_test GPU LAYERS io SOURCES cli_test.cpp)
 add_dependencies(cli_test nimbus)
 nimbus_test(frame_plan_test GPU LAYERS io SOURCES frame_plan_test.cpp)
 add_dependencies(frame_plan_test nimbus)
+nimbus_test(pass_property_test GPU LAYERS renderer SOURCES pass_property_test.cpp)
+target_link_libraries(pass_property_test PRIVATE nimbus_shaders)  # pass_rig.h runs real shaders
+nimbus_test(temporal_property_test GPU LAYERS renderer SOURCES temporal_property_test.cpp)
+target_link_libraries(temporal_property_test PRIVATE nimbus_shaders)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

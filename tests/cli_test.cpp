@@ -8,10 +8,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
+#include <vector>
 
 namespace {
 namespace fs = std::filesystem;
@@ -33,10 +36,49 @@ CommandResult nimbus(const std::string& args) {
   return run;
 }
 
+// The running test's own folder (ctest runs each test as its own process, in parallel), so the
+// scan for unexpected files sees no other test's output.
 fs::path out_dir() {
-  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "cli";
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(test->test_suite_name()) + "." + test->name();
+  std::replace(name.begin(), name.end(), '/', '_');
+  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "cli" / name;
   fs::create_directories(dir);
   return dir;
+}
+
+std::vector<uint8_t> load_png(const fs::path& path, int& w, int& h) {
+  int n;
+  unsigned char* pixels = stbi_load(path.c_str(), &w, &h, &n, 4);
+  if (!pixels) return {};
+  std::vector<uint8_t> out(pixels, pixels + size_t(w) * h * 4);
+  stbi_image_free(pixels);
+  return out;
+}
+
+// A rendered picture, not a black, flat or garbage one: the default scene's sky is bright
+// (mean RGB well above 40 of 255) and varies (a gradient, clouds: many distinct colours).
+void expect_a_picture(const std::vector<uint8_t>& rgba, const std::string& what) {
+  ASSERT_FALSE(rgba.empty()) << what;
+  double sum = 0;
+  std::set<uint32_t> colours;
+  for (size_t p = 0; p < rgba.size(); p += 4) {
+    sum += rgba[p] + rgba[p + 1] + rgba[p + 2];
+    colours.insert(uint32_t(rgba[p]) << 16 | uint32_t(rgba[p + 1]) << 8 | rgba[p + 2]);
+    EXPECT_EQ(rgba[p + 3], 255) << what << ": alpha at pixel " << p / 4;
+  }
+  const double mean = sum / (rgba.size() / 4 * 3);
+  EXPECT_GT(mean, 40.0) << what << " is (nearly) black";
+  EXPECT_GT(colours.size(), 20u) << what << " is (nearly) flat";
+}
+
+double psnr(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  double squared = 0;
+  size_t n = 0;
+  for (size_t p = 0; p < a.size() && a.size() == b.size(); p += 4)
+    for (int c = 0; c < 3; ++c, ++n) squared += double(a[p + c] - b[p + c]) * (a[p + c] - b[p + c]);
+  if (n == 0) return 0;
+  return squared == 0 ? 1e9 : 10.0 * std::log10(255.0 * 255.0 * n / squared);
 }
 
 fs::path fresh(const std::string& name) {
@@ -66,12 +108,11 @@ TEST(Cli, RenderWritesAn8BitSrgbPng) {
       nimbus("render --validation --width 64 --height 36 --frames 2 --out " + png.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   int w, h, n;
-  unsigned char* pixels = stbi_load(png.c_str(), &w, &h, &n, 0);
-  ASSERT_NE(pixels, nullptr);
+  ASSERT_TRUE(stbi_info(png.c_str(), &w, &h, &n));
   EXPECT_EQ(w, 64);
   EXPECT_EQ(h, 36);
   EXPECT_EQ(n, 4);
-  stbi_image_free(pixels);
+  expect_a_picture(load_png(png, w, h), png.filename().string());
   std::ifstream in(png, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(bytes.find("sRGB"), std::string::npos);
@@ -182,25 +223,38 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
 TEST(Cli, PercentPatternWritesEveryFrameOfASequence) {
-  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "sequence";
+  fs::path dir = out_dir() / "sequence";
   fs::remove_all(dir);
   fs::create_directories(dir);
   CommandResult r = nimbus("render --validation --width 32 --height 18 --frames 3 --out " +
                            (dir / "frame_%02d.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* name : {"frame_00.png", "frame_01.png", "frame_02.png"})
-    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  std::vector<std::vector<uint8_t>> frames;
+  for (const char* name : {"frame_00.png", "frame_01.png", "frame_02.png"}) {
+    int w = 0, h = 0;
+    frames.push_back(load_png(dir / name, w, h));
+    EXPECT_EQ(w, 32) << name;
+    EXPECT_EQ(h, 18) << name;
+    expect_a_picture(frames.back(), name);
+  }
   EXPECT_FALSE(fs::exists(dir / "frame_03.png"));
+  // Each file is its own frame of one static view: the temporal pipeline traces other pixels
+  // and jitters the ray starts every frame, so no two files are the same image, but all show
+  // the same scene (measured here: 27.7 and 31.2 dB between consecutive frames at this size).
+  for (size_t i = 0; i + 1 < frames.size(); ++i) {
+    EXPECT_NE(frames[i], frames[i + 1]) << "frames " << i << " and " << i + 1 << " are one image";
+    const double db = psnr(frames[i], frames[i + 1]);
+    std::printf("frames %zu and %zu: %.1f dB\n", i, i + 1, db);
+    EXPECT_GT(db, 20.0) << "frames " << i << " and " << i + 1;
+  }
   CommandResult bad = nimbus("render --out " + (dir / "frame_%s.png").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("may hold one %d"), std::string::npos) << bad.output;
 }
 
-// Outside out_dir(), whose contents CliBadInput checks while other tests may run.
+// The running test's own folder, like every test's here.
 fs::path set_dir() {
-  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "cli-set";
-  fs::create_directories(dir);
-  return dir;
+  return out_dir();
 }
 
 std::string file_bytes(const fs::path& path) {

@@ -13,8 +13,11 @@ namespace nimbus {
 namespace {
 namespace fs = std::filesystem;
 
+// Each test writes into its own folder: ctest runs the tests of this file in parallel, and the
+// leftover-temporaries scan must only see its own test's files.
 fs::path scratch(const std::string& name) {
-  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "image_writer";
+  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "image_writer" /
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   fs::path p = dir / name;
   fs::remove(p);
@@ -65,6 +68,7 @@ TEST(ImageWriter, ExrRoundTripsHalfFloatRgba) {
   file.setFrameBuffer(pixels.data(), 1, w);
   file.readPixels(box.min.y, box.max.y);
   EXPECT_EQ(float(pixels[5].g), (5 * 4 + 1) * 0.25f);
+  EXPECT_FALSE(leftovers(p.parent_path()));
 }
 
 TEST(ImageWriter, BadOutputPathsAreRejectedBeforeWriting) {

@@ -5,8 +5,10 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -34,10 +36,20 @@ TEST(PassTimer, PassesAddUpToTheFrameAndTheFrameToTheWallClock) {
     const FrameTiming& f = r.frames[i];
     double sum = 0;
     for (const PassTiming& p : f.passes) {
-      EXPECT_GE(p.gpu_ms, 0.0) << p.name;
+      EXPECT_TRUE(std::isfinite(p.gpu_ms) && p.gpu_ms >= 0.0) << p.name << ": " << p.gpu_ms;
+      EXPECT_TRUE(std::isfinite(p.cpu_record_ms) && p.cpu_record_ms >= 0.0) << p.name;
       sum += p.gpu_ms;
     }
-    EXPECT_NEAR(sum, f.gpu_ms, 1e-6);
+    // Real time passed: a frame of 160x90 clouds takes milliseconds on lavapipe, not zero.
+    EXPECT_GT(f.gpu_ms, 0.1) << "frame " << f.frame;
+    EXPECT_GT(f.cpu_record_ms, 0.0) << "frame " << f.frame;
+    EXPECT_NEAR(sum, f.gpu_ms, 1e-6 + 1e-9 * f.gpu_ms);
+    // Each pass begins where the one before it ended: the passes tile the frame.
+    double begin = 0;
+    for (const PassTiming& p : f.passes) {
+      EXPECT_NEAR(p.gpu_begin_ms, begin, 1e-6) << p.name;
+      begin = p.gpu_begin_ms + p.gpu_ms;
+    }
     EXPECT_EQ(f.frame, i + 1);  // warm-up frame 0 is not reported
     // The GPU's time fits inside the host's submit-to-fence time, and is most of it.
     EXPECT_LE(f.gpu_ms, r.wall_ms[i] * 1.05 + 0.5) << "frame " << f.frame;
@@ -49,6 +61,7 @@ TEST(PassTimer, PassesAddUpToTheFrameAndTheFrameToTheWallClock) {
                             [](const PassSummary& s) { return s.name == "cloud trace"; });
   ASSERT_NE(trace, rows.end());
   EXPECT_GT(trace->share, 0.5);
+  EXPECT_LE(trace->share, 1.0);
   std::printf("%s", pass_table(r).c_str());
 }
 
@@ -96,6 +109,21 @@ std::vector<std::string> lines(const fs::path& path) {
   return out;
 }
 
+// Cells of one CSV line; quotes (around names with commas) are dropped.
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      cells.emplace_back();
+    else
+      cells.back() += c;
+  }
+  return cells;
+}
+
 size_t columns(const std::string& csv_line) {
   size_t n = 1;
   bool quoted = false;
@@ -130,23 +158,43 @@ TEST(ProfileCommand, WritesCsvAndAChromeTraceWithOneEventPerPassPerFrame) {
   for (size_t i = 1; i < csv.size(); ++i) EXPECT_EQ(columns(csv[i]), 5u) << csv[i];
   const size_t passes = (csv.size() - 1) / 3;
   EXPECT_EQ(csv.size() - 1, passes * 3);
+  // Per frame: every pass's time finite and not negative, the frame's sum positive, and each
+  // pass beginning where the previous one ended (the passes add up to the frame).
+  std::map<int, double> frame_ms, next_begin;
+  for (size_t i = 1; i < csv.size(); ++i) {
+    std::vector<std::string> cells = split_csv(csv[i]);
+    ASSERT_EQ(cells.size(), 5u) << csv[i];
+    const int frame = std::stoi(cells[0]);
+    const double begin = std::stod(cells[2]), ms = std::stod(cells[3]), cpu = std::stod(cells[4]);
+    EXPECT_TRUE(std::isfinite(ms) && ms >= 0.0) << csv[i];
+    EXPECT_TRUE(std::isfinite(cpu) && cpu >= 0.0) << csv[i];
+    EXPECT_NEAR(begin, next_begin[frame], 1e-3) << csv[i];
+    next_begin[frame] = begin + ms;
+    frame_ms[frame] += ms;
+  }
+  EXPECT_EQ(frame_ms.size(), 3u);
+  for (auto [frame, ms] : frame_ms) EXPECT_GT(ms, 0.0) << "frame " << frame;
 
   std::ifstream in(dir / "t.json");
   nlohmann::json trace = nlohmann::json::parse(in);  // throws (fails) if not valid JSON
   ASSERT_TRUE(trace["traceEvents"].is_array());
   size_t gpu = 0, cpu = 0;
+  double gpu_dur = 0;
   std::set<int> frames;
   for (const auto& e : trace["traceEvents"]) {
     ASSERT_TRUE(e.contains("ph") && e.contains("pid") && e.contains("tid") && e.contains("name"));
     if (e["ph"] != "X") continue;
     ASSERT_TRUE(e["ts"].is_number() && e["dur"].is_number());
     EXPECT_GE(e["dur"].get<double>(), 0.0);
+    EXPECT_TRUE(std::isfinite(e["dur"].get<double>()));
+    if (e["cat"] == "gpu") gpu_dur += e["dur"].get<double>();
     frames.insert(e["args"]["frame"].get<int>());
     (e["cat"] == "gpu" ? gpu : cpu) += 1;
   }
   EXPECT_EQ(gpu, passes * 3);
   EXPECT_EQ(cpu, passes * 3);
   EXPECT_EQ(frames, (std::set<int>{1, 2, 3}));
+  EXPECT_GT(gpu_dur, 0.0) << "the GPU track's events all last zero";
 }
 
 TEST(BenchCommand, WritesTheTablesAndTheChart) {
@@ -163,7 +211,21 @@ TEST(BenchCommand, WritesTheTablesAndTheChart) {
   EXPECT_EQ(csv[0],
             "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,light_"
             "samples");
-  for (size_t i = 1; i < csv.size(); ++i) EXPECT_EQ(columns(csv[i]), 10u) << csv[i];
+  for (size_t i = 1; i < csv.size(); ++i) {
+    std::vector<std::string> cells = split_csv(csv[i]);
+    ASSERT_EQ(cells.size(), 10u) << csv[i];
+    const double gpu_ms = std::stod(cells[2]), fps = std::stod(cells[3]),
+                 speedup = std::stod(cells[4]);
+    EXPECT_TRUE(std::isfinite(gpu_ms) && gpu_ms > 0.0) << csv[i];
+    EXPECT_TRUE(std::isfinite(fps) && fps > 0.0) << csv[i];
+    EXPECT_NEAR(fps, 1000.0 / gpu_ms, 0.01 * fps + 0.01) << csv[i];
+    EXPECT_TRUE(std::isfinite(speedup) && speedup > 0.0) << csv[i];
+    // Speed-ups are against "no optimisation" of the same view: that row is 1 by definition.
+    if (cells[0] == "no optimisation") {
+      EXPECT_NEAR(speedup, 1.0, 0.01) << csv[i];
+    }
+    EXPECT_GT(std::stoull(cells[5]), 0u) << "rays: " << csv[i];
+  }
   std::ifstream md_in(dir / "bench.md");
   std::string md((std::istreambuf_iterator<char>(md_in)), {});
   for (const char* row : {"| no optimisation |", "| all but reprojection |", "| all |", "16x9 ms",

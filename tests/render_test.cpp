@@ -169,7 +169,9 @@ struct Volume {
 
 fs::path saved_noise() {
   static fs::path dir = [] {
-    fs::path d = output_dir("noise");
+    // This test's own folder: ctest runs the noise tests as parallel processes, each saving.
+    fs::path d = output_dir(std::string("noise/") +
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     renderer().save_noise(d);
     return d;
   }();
