@@ -216,15 +216,41 @@ TEST(Noise, BakedVolumesTileSeamlessly) {
   expect_tiles(load_volume("noise2d.nvol", noise_2d_desc()), 3, "noise 2d");
 }
 
-TEST(Noise, MipLevelsAreAveragesOfTheLevelBelow) {
-  Volume base = load_volume("base.nvol", base_noise_desc());
-  const size_t level0 = size_t(128) * 128 * 128 * 4;
-  // Texel (0,0,0) of level 1 is the mean of the 2x2x2 block at the origin of level 0.
-  for (int c = 0; c < 4; ++c) {
-    int sum = 0;
-    for (int i = 0; i < 8; ++i) sum += base.at(i & 1, (i >> 1) & 1, i >> 2, c);
-    EXPECT_NEAR(base.texels[level0 + c], sum / 8.0, 1.0) << c;
+// Every texel of every mip level is the mean of its 2x2x2 block one level below (within the
+// rounding of two 8-bit levels), for both 3D volumes: a downsample that skips texels, reads the
+// wrong level or writes the wrong place fails somewhere.
+void expect_mips_are_means(const Volume& v, const char* what) {
+  size_t offset = 0;
+  uint32_t n = v.desc.width;
+  int checked = 0;
+  for (uint32_t level = 1; level < v.desc.mip_levels; ++level) {
+    const size_t below = offset;
+    offset += size_t(n) * n * n * 4;
+    const uint32_t half = n / 2;
+    auto texel = [&](size_t base, uint32_t size, uint32_t x, uint32_t y, uint32_t z, int c) {
+      return int(v.texels[base + ((size_t(z) * size + y) * size + x) * 4 + c]);
+    };
+    double worst = 0;
+    for (uint32_t z = 0; z < half; ++z)
+      for (uint32_t y = 0; y < half; ++y)
+        for (uint32_t x = 0; x < half; ++x)
+          for (int c = 0; c < 4; ++c) {
+            int sum = 0;
+            for (int i = 0; i < 8; ++i)
+              sum += texel(below, n, 2 * x + (i & 1), 2 * y + ((i >> 1) & 1), 2 * z + (i >> 2), c);
+            worst = std::max(worst, std::abs(texel(offset, half, x, y, z, c) - sum / 8.0));
+            ++checked;
+          }
+    EXPECT_LE(worst, 1.0) << what << " level " << level;
+    n = half;
   }
+  EXPECT_GT(checked, 0) << what;
+  EXPECT_EQ(offset + size_t(n) * n * n * 4, v.texels.size()) << what << ": every level checked";
+}
+
+TEST(Noise, MipLevelsAreAveragesOfTheLevelBelow) {
+  expect_mips_are_means(load_volume("base.nvol", base_noise_desc()), "base");
+  expect_mips_are_means(load_volume("detail.nvol", detail_noise_desc()), "detail");
 }
 
 TEST(Noise, LoadedVolumesRenderTheSameAsBakedOnes) {
