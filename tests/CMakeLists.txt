@@ -10,6 +10,7 @@ nimbus_add_shader_library(nimbus_test_shaders NAMESPACE nimbus::test_shaders
 # LAYERS: the layers the test may include and links (and those below them), so a GPU-free test
 # of the graph links neither GLFW nor Dear ImGui. Every GPU test runs with validation and
 # synchronization validation; a message fails the test.
+# Tests carry the label `gpu` or `cpu` (GPU-free: `ctest -L cpu` runs them in seconds).
 function(nimbus_test name)
   cmake_parse_arguments(ARG "GPU" "" "LAYERS;SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -25,8 +26,13 @@ function(nimbus_test name)
   if(NIMBUS_SANITIZE AND ARG_GPU)
     target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/app/sanitizer_options.cpp)
   endif()
-  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT NIMBUS_VALIDATION=1 DISCOVERY_TIMEOUT 60
-                       NO_PRETTY_VALUES)
+  if(ARG_GPU)
+    set(label gpu)
+  else()
+    set(label cpu)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT NIMBUS_VALIDATION=1 LABELS ${label}
+                       DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 endfunction()
 
 nimbus_test(graph_plan_test LAYERS graph SOURCES graph_plan_test.cpp)
