@@ -4,10 +4,8 @@
 #include <ImfRgbaFile.h>
 #include <gtest/gtest.h>
 #include <stb_image.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,24 +14,13 @@
 #include <set>
 #include <vector>
 
+#include "run_command.h"
+
 namespace {
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
 CommandResult nimbus(const std::string& args) {
-  std::string cmd = std::string(NIMBUS_BINARY) + " " + args + " 2>&1";
-  CommandResult run{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) run.output.append(buf.data(), n);
-  int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return run_nimbus(args);
 }
 
 // The running test's own folder (ctest runs each test as its own process, in parallel), so the

@@ -3,24 +3,19 @@
 // the same scene; and the panels actually drawn when the UI is on.
 #include <gtest/gtest.h>
 #include <stb_image.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <filesystem>
 
 #include "image_compare.h"
+#include "run_command.h"
 
 namespace {
 namespace fs = std::filesystem;
 
-int run(const std::string& args, std::string* output) {
-  std::string cmd = args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  output->clear();
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) output->append(buf.data(), n);
-  int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+int run(const std::string& command, std::string* output) {
+  CommandResult r = run_command(command);
+  *output = r.output;
+  return r.exit_code;
 }
 
 std::string demo(const std::string& args) {

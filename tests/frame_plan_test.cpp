@@ -3,28 +3,15 @@
 // the frame's synchronisation must be deliberate: it fails here until the pinned plan is
 // regenerated (NIMBUS_UPDATE_GOLDENS=1 ctest -R FramePlan) and the commit says why.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "run_command.h"
+
 namespace {
 namespace fs = std::filesystem;
-
-std::string run(const std::string& args, int& exit_code) {
-  std::string cmd = std::string(NIMBUS_BINARY) + " " + args + " 2>/dev/null";
-  std::string out;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  int status = pclose(pipe);
-  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
 
 std::string read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -56,11 +43,14 @@ class FramePlan : public ::testing::TestWithParam<PinnedPlan> {};
 TEST_P(FramePlan, MatchesThePinnedPlan) {
   const fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "frame_plan" / GetParam().name;
   fs::create_directories(dir);
-  int exit_code = -1;
-  std::string plan = run("render --validation --width 320 --height 180 --frames 1 --print-plan " +
-                             GetParam().args + " --out " + (dir / "frame.png").string(),
-                         exit_code);
-  ASSERT_EQ(exit_code, 0) << plan;
+  // stdout is the plan; the "wrote ..." report on stderr is not part of it.
+  const CommandResult r = run_nimbus(
+      "render --validation --width 320 --height 180 --frames 1 "
+      "--print-plan " +
+          GetParam().args + " --out " + (dir / "frame.png").string(),
+      false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string& plan = r.output;
   ASSERT_NE(plan.find("render graph:"), std::string::npos) << plan;
   const fs::path pinned =
       fs::path(NIMBUS_SOURCE_DIR) / "tests" / "golden" / ("plan-" + GetParam().name + ".txt");

@@ -2,9 +2,7 @@
 // clock; `nimbus profile` and `nimbus bench` writing well-formed CSV, Chrome trace JSON,
 // Markdown and SVG (at tiny sizes: the benchmark itself is not a test).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +13,7 @@
 
 #include "gpu_test_support.h"
 #include "renderer/renderer.h"
+#include "run_command.h"
 #include "timing/capture_files.h"
 
 namespace nimbus {
@@ -92,14 +91,9 @@ TEST(PassTimer, SecondProfileOfARendererTimesNoBake) {
 }
 
 int run(const std::string& args, std::string* output = nullptr) {
-  std::string cmd = std::string(NIMBUS_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  std::string out;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  int status = pclose(pipe);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  CommandResult r = run_nimbus(args);
+  if (output) *output = r.output;
+  return r.exit_code;
 }
 
 std::vector<std::string> lines(const fs::path& path) {
