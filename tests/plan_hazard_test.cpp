@@ -13,6 +13,7 @@
 
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "graph/plan.h"
@@ -31,79 +32,56 @@ bool allowed(Access a, bool image) {
   return image ? access_info(a).image_ok : access_info(a).buffer_ok;
 }
 
-// Accesses a pass can declare through PassBuilder (the rest are states at a frame's edges).
-bool declarable(Access a, bool image) {
+// Declares `a` on `h` through the builder verb of that name (with a null `pass`, only says whether
+// it could); false when no verb exists for this kind of handle (sampled and attachment accesses
+// are images', uniform reads buffers'; the rest are states at a frame's edges).
+template <typename Handle>
+bool declare_as(PassBuilder* pass, Handle h, Access a) {
+  constexpr bool image = std::is_same_v<Handle, ImageHandle>;
   switch (a) {
     case Access::StorageRead:
+      if (pass) pass->storage_read(h);
+      return true;
     case Access::StorageWrite:
+      if (pass) pass->storage_write(h);
+      return true;
     case Access::StorageReadWrite:
+      if (pass) pass->storage_read_write(h);
+      return true;
     case Access::TransferSrc:
+      if (pass) pass->transfer_src(h);
+      return true;
     case Access::TransferDst:
+      if (pass) pass->transfer_dst(h);
       return true;
     case Access::SampledRead:
+      if constexpr (image) {
+        if (pass) pass->sampled_read(h);
+      }
+      return image;
     case Access::ColorAttachment:
+      if constexpr (image) {
+        if (pass) pass->color_attachment(h);
+      }
       return image;
     case Access::UniformRead:
+      if constexpr (!image) {
+        if (pass) pass->uniform_read(h);
+      }
       return !image;
     default:
       return false;
   }
 }
 
+bool declarable(Access a, bool image) {
+  return image ? declare_as(nullptr, ImageHandle{}, a) : declare_as(nullptr, BufferHandle{}, a);
+}
+
 void declare(PassBuilder& pass, uint32_t resource, bool image, Access a) {
-  if (image) {
-    ImageHandle h{resource};
-    switch (a) {
-      case Access::StorageRead:
-        pass.storage_read(h);
-        return;
-      case Access::StorageWrite:
-        pass.storage_write(h);
-        return;
-      case Access::StorageReadWrite:
-        pass.storage_read_write(h);
-        return;
-      case Access::SampledRead:
-        pass.sampled_read(h);
-        return;
-      case Access::TransferSrc:
-        pass.transfer_src(h);
-        return;
-      case Access::TransferDst:
-        pass.transfer_dst(h);
-        return;
-      case Access::ColorAttachment:
-        pass.color_attachment(h);
-        return;
-      default:
-        break;
-    }
-  } else {
-    BufferHandle h{resource};
-    switch (a) {
-      case Access::StorageRead:
-        pass.storage_read(h);
-        return;
-      case Access::StorageWrite:
-        pass.storage_write(h);
-        return;
-      case Access::StorageReadWrite:
-        pass.storage_read_write(h);
-        return;
-      case Access::UniformRead:
-        pass.uniform_read(h);
-        return;
-      case Access::TransferSrc:
-        pass.transfer_src(h);
-        return;
-      case Access::TransferDst:
-        pass.transfer_dst(h);
-        return;
-      default:
-        break;
-    }
-  }
-  FAIL() << "cannot declare " << access_info(a).name;
+  const bool declared = image ? declare_as(&pass, ImageHandle{resource}, a)
+                              : declare_as(&pass, BufferHandle{resource}, a);
+  if (!declared) FAIL() << "cannot declare " << access_info(a).name;
 }
 
 // The rule of the file's header comment; nullopt where no barrier is right.
