@@ -64,6 +64,7 @@ nimbus_test(temporal_property_test GPU LAYERS renderer SOURCES temporal_property
 target_link_libraries(temporal_property_test PRIVATE nimbus_shaders)
 nimbus_test(scene_keys_test LAYERS io SOURCES scene_keys_test.cpp)
 nimbus_test(cloud_march_reference_test GPU LAYERS renderer SOURCES cloud_march_reference_test.cpp)
+nimbus_test(input_files_test LAYERS io SOURCES input_files_test.cpp)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

@@ -71,6 +71,68 @@ TEST(Scene, RulesAcrossKeysAreChecked) {
             "test.json: march.max_steps (32) must not be below march.min_steps (64)");
 }
 
+TEST(Scene, DuplicateKeysAreRefusedNamingTheKey) {
+  // nlohmann keeps the last of two equal keys; a scene refuses the second, however spelt.
+  EXPECT_EQ(error_of(R"({"sun": {"elevation_deg": 5, "elevation_deg": 50}})"),
+            "test.json: duplicate key 'sun.elevation_deg'");
+  EXPECT_EQ(error_of(R"({"sun": {"intensity": 2}, "camera": {}, "sun": {"azimuth_deg": 3}})"),
+            "test.json: duplicate key 'sun'");
+  EXPECT_EQ(error_of(R"({"time_s": 1, "time_s": 1})"), "test.json: duplicate key 'time_s'");
+  EXPECT_EQ(error_of(R"({"description": "a", "description": "b"})"),
+            "test.json: duplicate key 'description'");
+  EXPECT_EQ(error_of(R"({"sun": {"intensity": 2}, "sun.intensity": 3})"),
+            "test.json: duplicate key 'sun.intensity'");
+  EXPECT_EQ(error_of(R"({"x": [{"k": 1}, {"k": 2, "k": 3}]})"),
+            "test.json: duplicate key 'x.[].k'");
+  // Equal keys in different objects are no duplicates.
+  Scene s = parse_scene(R"({"sun": {"intensity": 2}, "wind": {"direction_deg": 4},
+                            "camera": {"yaw_deg": 5}, "path": {"yaw_dps": 6}})",
+                        "t");
+  EXPECT_FLOAT_EQ(s.camera.yaw_deg, 5);
+  EXPECT_FLOAT_EQ(s.path.yaw_dps, 6);
+}
+
+TEST(Scene, NumbersBeyondADoubleAreInvalidJsonNamingTheFile) {
+  EXPECT_EQ(error_of(R"({"sun": {"elevation_deg": 1e309}})"),
+            "test.json: invalid JSON: number overflow parsing '1e309'");
+  EXPECT_EQ(error_of(R"({"time_s": -1e400})"),
+            "test.json: invalid JSON: number overflow parsing '-1e400'");
+  // Below the smallest double is zero, which is a number like any other.
+  EXPECT_FLOAT_EQ(parse_scene(R"({"time_s": 1e-400})", "t").time_s, 0);
+}
+
+TEST(Scene, TextAfterANulByteIsNotIgnored) {
+  // nlohmann would stop at the NUL and accept the scene before it.
+  EXPECT_EQ(error_of(std::string(R"({"sun": {"elevation_deg": 5}})") + '\0' + "garbage"),
+            "test.json: invalid JSON: a NUL byte at offset 29");
+}
+
+TEST(Scene, NestingDeeperThanAScenesIsRefused) {
+  const std::string deep = std::string(32, '[') + std::string(32, ']');
+  EXPECT_EQ(error_of(deep), "test.json: a scene must be a JSON object");
+  EXPECT_EQ(error_of("[" + deep + "]"),
+            "test.json: invalid JSON: nested deeper than 32 levels (a scene needs 2)");
+  EXPECT_EQ(error_of(R"({"description": )" + std::string(100000, '[')),
+            "test.json: invalid JSON: nested deeper than 32 levels (a scene needs 2)");
+}
+
+TEST(Scene, ErrorsStayOneLineWhateverTheKey) {
+  EXPECT_EQ(error_of(R"({"a\nb\u0001": 1})"), "test.json: unknown key 'a\\nb\\x01'");
+  const std::string e = error_of("{\"" + std::string(5000, 'k') + "\": 1}");
+  EXPECT_EQ(e, "test.json: unknown key '" + std::string(80, 'k') + "...'");
+}
+
+TEST(Scene, AKeyAtTheEndOfItsRangeSavesAndLoadsAgain) {
+  // 0.99 as a float is 0.9900000095...: saved with every digit, it would lie outside [0, 0.99].
+  Scene s = parse_scene(R"({"light": {"eccentricity": 0.99}, "tonemap": {"exposure": 0.01}})",
+                        "t.json");
+  const std::string saved = scene_to_json(s);
+  EXPECT_NE(saved.find("\"eccentricity\": 0.99,"), std::string::npos) << saved;
+  Scene back = parse_scene(saved, "saved.json");
+  EXPECT_EQ(back.light.eccentricity, s.light.eccentricity);
+  EXPECT_EQ(back.tonemap.exposure, s.tonemap.exposure);
+}
+
 TEST(Scene, JsonRoundTripKeepsEveryKey) {
   Scene s = embedded_scene("sunset");
   Scene back = parse_scene(scene_to_json(s), "round trip");
@@ -99,7 +161,8 @@ TEST(Scene, MissingFileIsAClearError) {
     load_scene("/nonexistent/scene.json");
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_STREQ(e.what(), "cannot open scene file '/nonexistent/scene.json'");
+    EXPECT_STREQ(e.what(),
+                 "cannot open scene file '/nonexistent/scene.json': No such file or directory");
   }
 }
 

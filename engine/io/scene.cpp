@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <cstdlib>
 #include <functional>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <set>
 #include <variant>
+
+#include "io/input_file.h"
 
 namespace nimbus {
 namespace {
@@ -85,11 +87,31 @@ std::string format_number(double v) {
   return buf;
 }
 
+// A key as messages show it: control characters escaped (an error stays one line) and at most
+// 80 characters (a key can be as long as the file).
+std::string printable(std::string_view key) {
+  constexpr size_t k_max_shown = 80;
+  std::string out;
+  for (unsigned char c : key.substr(0, k_max_shown)) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += char(c);
+    }
+  }
+  if (key.size() > k_max_shown) out += "...";
+  return out;
+}
+
 // Sets one key from a JSON value, with the key's type and range checks.
 void set_key(const KeyBinding& binding, const nlohmann::json& value, const std::string& origin,
              Scene& scene) {
   const SceneKey& k = binding.key;
-  const std::string& key = k.key;
+  const std::string& key = k.key;  // from the table: printable as it is
   auto type_error = [&](const char* wanted) {
     return SceneError(origin + ": key '" + key + "' must be " + wanted + ", not " +
                       std::string(value.type_name()));
@@ -120,10 +142,14 @@ void set_key(const KeyBinding& binding, const nlohmann::json& value, const std::
   }
 }
 
+// `seen`: the keys set so far, so that one key spelled two ways ({"sun": {"intensity": 1}} and
+// {"sun.intensity": 2}) is a duplicate too.
 void apply(const nlohmann::json& object, const std::string& prefix, const std::string& origin,
-           Scene& scene) {
+           Scene& scene, std::set<std::string>& seen) {
   for (const auto& [name, value] : object.items()) {
     std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (!seen.insert(key).second)
+      throw SceneError(origin + ": duplicate key '" + printable(key) + "'");
     if (key == "description") {
       if (!value.is_string()) throw SceneError(origin + ": key 'description' must be a string");
       scene.description = value.get<std::string>();
@@ -134,11 +160,11 @@ void apply(const nlohmann::json& object, const std::string& prefix, const std::s
       if (b.key.key.rfind(key + ".", 0) == 0) is_group = true;
     if (is_group) {
       if (!value.is_object()) throw SceneError(origin + ": key '" + key + "' must be an object");
-      apply(value, key, origin, scene);
+      apply(value, key, origin, scene, seen);
       continue;
     }
     const KeyBinding* binding = find_binding(key);
-    if (!binding) throw SceneError(origin + ": unknown key '" + key + "'");
+    if (!binding) throw SceneError(origin + ": unknown key '" + printable(key) + "'");
     set_key(*binding, value, origin, scene);
   }
 }
@@ -153,6 +179,75 @@ void check_consistency(const Scene& s, const std::string& origin) {
     throw SceneError(origin + ": march.max_steps (" + format_number(s.march.max_steps) +
                      ") must not be below march.min_steps (" + format_number(s.march.min_steps) +
                      ")");
+}
+
+// nlohmann keeps the last of two equal keys in one object without a word; this parser callback
+// refuses the second, naming it in full ("sun.elevation_deg"). It follows the open objects and
+// arrays to know each key's path, and refuses nesting deeper than a scene could use (2 levels)
+// by far, which keeps the work per byte bounded.
+class DuplicateKeyCheck {
+ public:
+  static constexpr size_t k_max_depth = 32;
+
+  explicit DuplicateKeyCheck(const std::string& origin) : origin_(origin) {}
+
+  bool operator()(int, nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        if (levels_.size() >= k_max_depth)
+          throw SceneError(origin_ + ": invalid JSON: nested deeper than " +
+                           std::to_string(k_max_depth) + " levels (a scene needs 2)");
+        levels_.push_back({leaf_name(), event == Event::array_start, {}});
+        last_key_.clear();
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        if (!levels_.empty()) levels_.pop_back();
+        break;
+      case Event::key:
+        last_key_ = parsed.get<std::string>();
+        if (!levels_.empty() && !levels_.back().keys.insert(last_key_).second)
+          throw SceneError(origin_ + ": duplicate key '" + printable(key_path()) + "'");
+        break;
+      case Event::value:
+        break;
+    }
+    return true;  // keep everything: the check only refuses
+  }
+
+ private:
+  // The name of the value that comes next within the open object or array.
+  std::string leaf_name() const {
+    return !levels_.empty() && levels_.back().array ? "[]" : last_key_;
+  }
+  // "sun.elevation_deg": the open levels' names (the outermost has none), then the last key.
+  std::string key_path() const {
+    std::string path;
+    for (size_t i = 1; i < levels_.size(); ++i) path += levels_[i].name + ".";
+    return path + last_key_;
+  }
+
+  struct Level {
+    std::string name;
+    bool array;
+    std::set<std::string> keys;
+  };
+  const std::string& origin_;
+  std::vector<Level> levels_;
+  std::string last_key_;
+};
+
+// The shortest decimal that reads back as `v`, as a double: 0.99f is saved as 0.99, not as
+// 0.9900000095367432, which lies above the key's range end of 0.99 and would not load again.
+double shortest_decimal(float v) {
+  char buf[32];
+  for (int digits = 1; digits <= 9; ++digits) {  // 9 significant digits identify any float
+    std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+    if (std::strtof(buf, nullptr) == v) break;
+  }
+  return std::strtod(buf, nullptr);
 }
 
 }  // namespace
@@ -187,19 +282,24 @@ Scene scene_defaults() {
   return scene;
 }
 
-Scene parse_scene(const std::string& json_text, const std::string& origin) {
+Scene parse_scene(std::string_view json_text, const std::string& origin) {
+  // nlohmann's lexer takes a NUL byte for the end of the input, so "{...}\0anything" would pass.
+  if (const size_t nul = json_text.find('\0'); nul != std::string_view::npos)
+    throw SceneError(origin + ": invalid JSON: a NUL byte at offset " + std::to_string(nul));
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+    doc = nlohmann::json::parse(json_text.begin(), json_text.end(), DuplicateKeyCheck(origin));
+  } catch (const nlohmann::json::exception& e) {
+    // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..." (or
+    // out_of_range.406 "number overflow parsing '1e309'").
     std::string what = e.what();
     if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
     throw SceneError(origin + ": invalid JSON: " + what);
   }
   if (!doc.is_object()) throw SceneError(origin + ": a scene must be a JSON object");
   Scene scene = scene_defaults();
-  apply(doc, "", origin, scene);
+  std::set<std::string> seen;
+  apply(doc, "", origin, scene, seen);
   check_consistency(scene, origin);
   return scene;
 }
@@ -212,7 +312,7 @@ void apply_overrides(Scene& scene, const std::vector<std::string>& overrides) {
       throw SceneError(origin + ": '" + item + "' is not KEY=VALUE (e.g. clouds.coverage=0.3)");
     const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
     const KeyBinding* binding = find_binding(key);
-    if (!binding) throw SceneError(origin + ": unknown key '" + key + "'");
+    if (!binding) throw SceneError(origin + ": unknown key '" + printable(key) + "'");
     nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
     if (value.is_discarded()) value = text;  // not JSON: plain text
     set_key(*binding, value, origin, scene);
@@ -227,14 +327,13 @@ void apply_overrides(Scene& scene, const std::vector<std::string>& overrides) {
 }
 
 Scene load_scene(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw SceneError("scene '" + path.string() + "' is a folder");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError("cannot open scene file '" + path.string() + "'");
-  std::ostringstream content;
-  content << in.rdbuf();
-  Scene scene = parse_scene(content.str(), path.string());
+  std::string content;
+  try {
+    content = InputFile(path, "scene file", k_max_scene_file_bytes).read_all();
+  } catch (const IoError& e) {
+    throw SceneError(e.what());
+  }
+  Scene scene = parse_scene(content, path.string());
   scene.folder = path.parent_path();
   return scene;
 }
@@ -291,7 +390,7 @@ std::string scene_to_json(const Scene& scene) {
       if (b.key.type == SceneKeyType::Integer)
         (*node)[leaf] = static_cast<long long>(v);
       else
-        (*node)[leaf] = v;
+        (*node)[leaf] = shortest_decimal(v);
     }
     if (auto* f = std::get_if<SwitchField>(&b.field)) (*node)[leaf] = (*f)(copy);
     if (auto* f = std::get_if<TextField>(&b.field)) (*node)[leaf] = (*f)(copy);

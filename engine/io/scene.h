@@ -5,9 +5,11 @@
 // names the file, the key and the range.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shared/scene_table.h"
@@ -74,8 +76,11 @@ const std::vector<SceneKeyGroup>& scene_key_groups();
 // Every key at its documented default.
 Scene scene_defaults();
 
-// Parses scene JSON over the defaults; `origin` names the source in errors.
-Scene parse_scene(const std::string& json_text, const std::string& origin);
+// Parses scene JSON over the defaults; `origin` names the source in errors. Every problem is a
+// SceneError beginning "ORIGIN: ": invalid JSON (numbers beyond a double, like 1e309, too), a
+// key given twice (in one object, or nested and dotted), an unknown key, a wrong type, a value
+// outside its range.
+Scene parse_scene(std::string_view json_text, const std::string& origin);
 
 // Applies `--set key=value` overrides in order, over a loaded scene. VALUE is read as JSON
 // (0.3, true, "text"); a value that is not JSON is taken as text, so `weather.image=w.png` needs
@@ -83,6 +88,12 @@ Scene parse_scene(const std::string& json_text, const std::string& origin);
 // errors begin "--set: ". A relative text path is taken from the working directory.
 void apply_overrides(Scene& scene, const std::vector<std::string>& overrides);
 
+// A scene file is a regular file of at most this many bytes (the shipped ones are under 2 KiB):
+// anything else is refused before it is read.
+constexpr uint64_t k_max_scene_file_bytes = 1 << 20;
+
+// Reads and parses a scene file; throws SceneError naming the file when it is missing,
+// unreadable, a folder, a FIFO or device, larger than k_max_scene_file_bytes, or a bad scene.
 Scene load_scene(const std::filesystem::path& path);
 // The scene used when none is given (scenes/cumulus.json, embedded at build time).
 Scene default_scene();

@@ -1,32 +1,68 @@
 #include "io/texture_files.h"
 
+#include <ImfChannelList.h>
+#include <ImfHeader.h>
 #include <ImfRgbaFile.h>
 #include <stb_image.h>
+#include <zlib.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
+#include <limits>
+#include <optional>
 
 #include "io/image_writer.h"
+#include "io/input_file.h"
+#include "io/png_chunks.h"
 
 namespace nimbus {
 namespace fs = std::filesystem;
 
 namespace {
 constexpr char k_magic[8] = {'N', 'I', 'M', 'B', 'U', 'S', 'N', 'V'};
-constexpr uint32_t k_version = 1;
+constexpr uint32_t k_version = 2;  // 2: a CRC-32 after the texels; 1 had none
 constexpr size_t k_header_bytes = 8 + 6 * 4;
+constexpr size_t k_checksum_bytes = 4;
 
 std::string describe(const ImageDesc& d) {
   return std::to_string(d.width) + "x" + std::to_string(d.height) + "x" + std::to_string(d.depth) +
          " " + format_name(d.format) + " volume with " + std::to_string(d.mip_levels) +
          " mip levels";
 }
+
+void append_u32(std::vector<uint8_t>& bytes, uint32_t v) {
+  for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<uint8_t>(v >> (8 * i)));
+}
+
+uint32_t little_endian_u32(const uint8_t* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+
+// zlib's crc32 takes at most 4 GiB a call (uInt); noise volumes are megabytes, but stay general.
+uint32_t crc32_of(std::span<const uint8_t> bytes, uint32_t crc = 0) {
+  uLong c = crc;
+  for (size_t at = 0; at < bytes.size();) {
+    const size_t n = std::min<size_t>(bytes.size() - at, std::numeric_limits<uInt>::max());
+    c = crc32(c, bytes.data() + at, static_cast<uInt>(n));
+    at += n;
+  }
+  return static_cast<uint32_t>(c);
+}
+
+std::string hex32(uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%08x", v);
+  return buf;
+}
 }  // namespace
 
 VkDeviceSize packed_mip_chain_bytes(const ImageDesc& desc) {
   return estimate_bytes(desc);
+}
+
+uint64_t noise_file_bytes(const ImageDesc& desc) {
+  return k_header_bytes + packed_mip_chain_bytes(desc) + k_checksum_bytes;
 }
 
 void save_noise_file(const fs::path& path, const ImageDesc& desc, std::span<const uint8_t> texels) {
@@ -35,84 +71,138 @@ void save_noise_file(const fs::path& path, const ImageDesc& desc, std::span<cons
   std::vector<uint8_t> bytes(k_magic, k_magic + 8);
   for (uint32_t v : {k_version, desc.width, desc.height, desc.depth, desc.mip_levels,
                      static_cast<uint32_t>(desc.format)})
-    for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<uint8_t>(v >> (8 * i)));
+    append_u32(bytes, v);
   bytes.insert(bytes.end(), texels.begin(), texels.end());
+  append_u32(bytes, crc32_of(bytes));
   write_file_atomically(path, bytes);
 }
 
 std::vector<uint8_t> load_noise_file(const fs::path& path, const ImageDesc& expected) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw IoError("cannot open noise file '" + path.string() +
-                  "' (nimbus bake-noise --out DIR writes them)");
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
-  if (bytes.size() < k_header_bytes || std::memcmp(bytes.data(), k_magic, 8) != 0)
-    throw IoError("'" + path.string() + "' is not a Nimbus noise file");
-  auto u32 = [&](size_t i) {
-    size_t o = 8 + 4 * i;
-    return uint32_t(bytes[o]) | uint32_t(bytes[o + 1]) << 8 | uint32_t(bytes[o + 2]) << 16 |
-           uint32_t(bytes[o + 3]) << 24;
-  };
+  const uint64_t want = noise_file_bytes(expected);
+  std::optional<InputFile> opened;
+  try {
+    // No cap here: the size is checked against the header's below, before anything more is read.
+    opened.emplace(path, "noise file", std::numeric_limits<uint64_t>::max());
+  } catch (const IoError& e) {
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(path, ec)))
+      throw IoError(std::string(e.what()) + " (nimbus bake-noise --out DIR writes them)");
+    throw;
+  }
+  const InputFile& file = *opened;
+  uint8_t header[k_header_bytes];
+  if (file.size() < k_header_bytes) throw IoError(file.name() + " is not a Nimbus noise file");
+  file.read(0, header);
+  if (std::memcmp(header, k_magic, 8) != 0)
+    throw IoError(file.name() + " is not a Nimbus noise file");
+  auto u32 = [&](size_t i) { return little_endian_u32(header + 8 + 4 * i); };
+  if (u32(0) == 1)
+    throw IoError(file.name() +
+                  " is of format version 1, which has no checksum; bake it again with "
+                  "nimbus bake-noise --out DIR");
   if (u32(0) != k_version)
-    throw IoError("'" + path.string() + "' is noise file version " + std::to_string(u32(0)) +
+    throw IoError(file.name() + " is of format version " + std::to_string(u32(0)) +
                   "; this Nimbus reads version " + std::to_string(k_version));
   ImageDesc found{u32(1), u32(2), u32(3), u32(4), static_cast<VkFormat>(u32(5))};
   if (!(found == expected))
-    throw IoError("'" + path.string() + "' holds a " + describe(found) + "; expected " +
-                  describe(expected));
-  const size_t want = packed_mip_chain_bytes(expected);
-  const size_t have = bytes.size() - k_header_bytes;
-  if (have != want)
-    throw IoError("'" + path.string() + "' is " + (have < want ? "truncated" : "too long") + ": " +
-                  std::to_string(have) + " bytes of texels, expected " + std::to_string(want));
-  return std::vector<uint8_t>(bytes.begin() + k_header_bytes, bytes.end());
+    throw IoError(file.name() + " holds a " + describe(found) + "; expected " + describe(expected));
+  if (file.size() != want)
+    throw IoError(file.name() + " is " + (file.size() < want ? "truncated" : "too long") + ": " +
+                  std::to_string(file.size()) + " bytes, expected " + std::to_string(want));
+  std::vector<uint8_t> texels(packed_mip_chain_bytes(expected));
+  uint8_t stored[k_checksum_bytes];
+  file.read(k_header_bytes, texels);
+  file.read(k_header_bytes + texels.size(), stored);
+  const uint32_t computed = crc32_of(texels, crc32_of(header));
+  if (little_endian_u32(stored) != computed)
+    throw IoError(file.name() + " is damaged: its checksum is " + hex32(little_endian_u32(stored)) +
+                  " but its contents give " + hex32(computed) +
+                  "; bake it again with nimbus bake-noise --out DIR");
+  return texels;
 }
+
+namespace {
+
+std::string size_text(uint64_t w, uint64_t h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
+
+// Both sides from 1 to k_max_weather_image_side, from the header, before decoding.
+void check_weather_size(const std::string& name, uint64_t w, uint64_t h) {
+  constexpr uint32_t max = k_max_weather_image_side;
+  if (w == 0 || h == 0 || w > max || h > max)
+    throw IoError(name + " is " + size_text(w, h) + "; a weather map is 1x1 to " +
+                  size_text(max, max));
+}
+
+Rgba8Image load_weather_png(const InputFile& file) {
+  const std::string bytes = file.read_all();
+  const std::span<const uint8_t> data(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+  const PngHeader header = check_png_chunks(data, file.name());
+  check_weather_size(file.name(), header.width, header.height);
+  int w, h, n;
+  unsigned char* pixels =
+      stbi_load_from_memory(data.data(), static_cast<int>(data.size()), &w, &h, &n, 4);
+  if (!pixels) throw IoError("cannot read " + file.name() + ": " + stbi_failure_reason());
+  Rgba8Image out;
+  out.width = static_cast<uint32_t>(w);
+  out.height = static_cast<uint32_t>(h);
+  out.pixels.assign(pixels, pixels + size_t(w) * h * 4);
+  stbi_image_free(pixels);
+  return out;
+}
+
+Rgba8Image load_weather_exr(const fs::path& path, const std::string& name) {
+  try {
+    Imf::RgbaInputFile file(path.c_str());  // reads the header only
+    std::string missing;
+    for (const char* channel : {"R", "G", "B"})
+      if (!file.header().channels().findChannel(channel))
+        missing += std::string(missing.empty() ? "" : ", ") + channel;
+    if (!missing.empty())
+      throw IoError(name + " has no " + missing +
+                    " channel; a weather map needs R (coverage), G (precipitation) and B (type)");
+    const Imath::Box2i box = file.dataWindow();
+    const int64_t w = int64_t(box.max.x) - box.min.x + 1, h = int64_t(box.max.y) - box.min.y + 1;
+    check_weather_size(name, uint64_t(std::max<int64_t>(w, 0)), uint64_t(std::max<int64_t>(h, 0)));
+    std::vector<Imf::Rgba> px(size_t(w) * size_t(h));
+    // OpenEXR addresses pixel (x, y) at base + x + y * w, so base is the buffer moved back by the
+    // data window's origin; in integers, as the window may lie far from 0 (no pointer overflow).
+    const uintptr_t origin =
+        uintptr_t(int64_t(box.min.x) + int64_t(box.min.y) * w) * sizeof(Imf::Rgba);
+    file.setFrameBuffer(
+        reinterpret_cast<Imf::Rgba*>(reinterpret_cast<uintptr_t>(px.data()) - origin), 1,
+        size_t(w));
+    file.readPixels(box.min.y, box.max.y);
+    Rgba8Image out;
+    out.width = static_cast<uint32_t>(w);
+    out.height = static_cast<uint32_t>(h);
+    out.pixels.resize(px.size() * 4);
+    auto to8 = [](float v) {
+      return static_cast<uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+    };
+    for (size_t i = 0; i < px.size(); ++i) {
+      out.pixels[4 * i + 0] = to8(px[i].r);
+      out.pixels[4 * i + 1] = to8(px[i].g);
+      out.pixels[4 * i + 2] = to8(px[i].b);
+      out.pixels[4 * i + 3] = 255;
+    }
+    return out;
+  } catch (const IoError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw IoError("cannot read " + name + ": " + e.what());
+  }
+}
+
+}  // namespace
 
 Rgba8Image load_weather_image(const fs::path& path) {
   auto format = image_format_for(path);
   if (!format) throw IoError("weather image '" + path.string() + "' must be .png or .exr");
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw IoError("cannot open weather image '" + path.string() + "'");
-  Rgba8Image out;
-  if (*format == ImageFileFormat::Png) {
-    int w, h, n;
-    unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
-    if (!data)
-      throw IoError("cannot read weather image '" + path.string() + "': " + stbi_failure_reason());
-    out.width = static_cast<uint32_t>(w);
-    out.height = static_cast<uint32_t>(h);
-    out.pixels.assign(data, data + size_t(w) * h * 4);
-    stbi_image_free(data);
-  } else {
-    try {
-      Imf::RgbaInputFile file(path.c_str());
-      Imath::Box2i box = file.dataWindow();
-      int w = box.max.x - box.min.x + 1, h = box.max.y - box.min.y + 1;
-      if (w > 4096 || h > 4096) throw IoError("too large");
-      std::vector<Imf::Rgba> px(size_t(w) * h);
-      file.setFrameBuffer(px.data() - box.min.x - size_t(box.min.y) * w, 1, w);
-      file.readPixels(box.min.y, box.max.y);
-      out.width = static_cast<uint32_t>(w);
-      out.height = static_cast<uint32_t>(h);
-      out.pixels.resize(px.size() * 4);
-      auto to8 = [](float v) {
-        return static_cast<uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
-      };
-      for (size_t i = 0; i < px.size(); ++i) {
-        out.pixels[4 * i + 0] = to8(px[i].r);
-        out.pixels[4 * i + 1] = to8(px[i].g);
-        out.pixels[4 * i + 2] = to8(px[i].b);
-        out.pixels[4 * i + 3] = 255;
-      }
-    } catch (const std::exception& e) {
-      throw IoError("cannot read weather image '" + path.string() + "': " + e.what());
-    }
-  }
-  if (out.width > 4096 || out.height > 4096 || out.width == 0 || out.height == 0)
-    throw IoError("weather image '" + path.string() + "' is " + std::to_string(out.width) + "x" +
-                  std::to_string(out.height) + "; at most 4096x4096");
-  return out;
+  InputFile file(path, "weather image", k_max_weather_file_bytes);
+  if (*format == ImageFileFormat::Png) return load_weather_png(file);
+  return load_weather_exr(path, file.name());
 }
 
 }  // namespace nimbus
