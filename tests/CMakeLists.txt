@@ -65,6 +65,9 @@ target_link_libraries(temporal_property_test PRIVATE nimbus_shaders)
 nimbus_test(scene_keys_test LAYERS io SOURCES scene_keys_test.cpp)
 nimbus_test(cloud_march_reference_test GPU LAYERS renderer SOURCES cloud_march_reference_test.cpp)
 nimbus_test(input_files_test LAYERS io SOURCES input_files_test.cpp)
+nimbus_test(env_switch_test LAYERS vk SOURCES env_switch_test.cpp)
+nimbus_test(input_cli_test GPU LAYERS io SOURCES input_cli_test.cpp)
+add_dependencies(input_cli_test nimbus)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "run_command.h"
+#include "vk/env_switch.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -54,7 +55,7 @@ TEST_P(FramePlan, MatchesThePinnedPlan) {
   ASSERT_NE(plan.find("render graph:"), std::string::npos) << plan;
   const fs::path pinned =
       fs::path(NIMBUS_SOURCE_DIR) / "tests" / "golden" / ("plan-" + GetParam().name + ".txt");
-  if (std::getenv("NIMBUS_UPDATE_GOLDENS")) {
+  if (nimbus::env_switch("NIMBUS_UPDATE_GOLDENS")) {  // =0 or =false: compare, do not write
     std::ofstream(pinned, std::ios::binary) << plan;
     GTEST_SKIP() << "wrote " << pinned;
   }

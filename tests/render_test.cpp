@@ -14,6 +14,7 @@
 #include "io/texture_files.h"
 #include "passes/noise_bake_pass.h"
 #include "renderer/renderer.h"
+#include "vk/env_switch.h"
 
 namespace nimbus {
 namespace {
@@ -62,7 +63,7 @@ TEST_P(Golden, MatchesCommittedImage) {
   // Four frames: with the temporal pipeline every pixel has been traced once.
   RenderResult result = render(embedded_scene(name), kGoldenW, kGoldenH, 4);
   fs::path golden = fs::path(NIMBUS_SOURCE_DIR) / "tests" / "golden" / (name + ".png");
-  if (std::getenv("NIMBUS_UPDATE_GOLDENS")) {
+  if (nimbus::env_switch("NIMBUS_UPDATE_GOLDENS")) {  // =0 or =false: compare, do not write
     write_png(golden, kGoldenW, kGoldenH, result.ldr);
     GTEST_SKIP() << "regenerated " << golden;
   }

@@ -1,15 +1,55 @@
 // nimbus: the command-line front end. Parses flags with CLI11 and dispatches to a subcommand;
 // turns every error into one line on stderr and an exit code (see app/commands.h).
 #include <CLI/CLI.hpp>
+#include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 
 #include "app/commands.h"
 #include "io/image_writer.h"
 #include "io/scene.h"
 #include "renderer/frame_params.h"
 #include "vk/check.h"
+#include "vk/env_switch.h"
 
 namespace {
+
+// Option text as a message shows it: one line, at most 40 characters.
+std::string shown(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text.substr(0, 40)) out += std::isprint(c) ? char(c) : '?';
+  return text.size() > 40 ? out + "..." : out;
+}
+
+// A whole number from `min` to `max`. (CLI11's Range says "Value abc not in range" for text
+// that is no number at all.)
+CLI::Validator whole_number(long long min, long long max) {
+  const std::string range = std::to_string(min) + " to " + std::to_string(max);
+  return CLI::Validator(
+      [min, max, range](std::string& text) -> std::string {
+        const size_t sign = text.size() > 1 && text[0] == '-' ? 1 : 0;
+        const bool digits =
+            sign < text.size() && text.find_first_not_of("0123456789", sign) == std::string::npos;
+        if (!digits) return "'" + shown(text) + "' is not a whole number (" + range + ")";
+        errno = 0;
+        const long long v = std::strtoll(text.c_str(), nullptr, 10);
+        if (errno == ERANGE || v < min || v > max) return shown(text) + " is outside " + range;
+        return {};
+      },
+      "in [" + std::to_string(min) + " - " + std::to_string(max) + "]");
+}
+
+// An empty value would silently mean the option's default (--scene '': cumulus, --noise '':
+// bake); every option that takes a value refuses it.
+void refuse_empty_values(CLI::App& app) {
+  const CLI::Validator not_empty(
+      [](std::string& text) -> std::string { return text.empty() ? "the value is empty" : ""; },
+      "");
+  for (CLI::App* command : app.get_subcommands({}))
+    for (CLI::Option* option : command->get_options())
+      if (option->get_items_expected_max() > 0) option->check(not_empty);
+}
 
 void add_gpu_options(CLI::App& command, nimbus::GpuOptions& gpu) {
   command.add_flag("--validation", gpu.validation,
@@ -23,10 +63,10 @@ void add_gpu_options(CLI::App& command, nimbus::GpuOptions& gpu) {
 void add_size_options(CLI::App& command, uint32_t& width, uint32_t& height, const char* what,
                       uint32_t min = 1) {
   command.add_option("--width", width, std::string(what) + " width in pixels")
-      ->check(CLI::Range(min, 16384u))
+      ->check(whole_number(min, 16384))
       ->capture_default_str();
   command.add_option("--height", height, std::string(what) + " height in pixels")
-      ->check(CLI::Range(min, 16384u))
+      ->check(whole_number(min, 16384))
       ->capture_default_str();
 }
 
@@ -66,7 +106,7 @@ int main(int argc, char** argv) {
                          "scene JSON file, or a shipped scene's name (default: cumulus)");
   add_size_options(*render_cmd, render.width, render.height, "image");
   render_cmd->add_option("--frames", render.frames, "frames to render; the last one is saved")
-      ->check(CLI::Range(1u, 100000u))
+      ->check(whole_number(1, 100000))
       ->capture_default_str();
   render_cmd
       ->add_option("--out", render.out,
@@ -96,10 +136,10 @@ int main(int argc, char** argv) {
   profile_cmd->add_option("--scene", profile.scene, "scene JSON file or shipped scene name");
   add_size_options(*profile_cmd, profile.width, profile.height, "image");
   profile_cmd->add_option("--frames", profile.frames, "frames measured")
-      ->check(CLI::Range(1u, 100000u))
+      ->check(whole_number(1, 100000))
       ->capture_default_str();
   profile_cmd->add_option("--warmup", profile.warmup, "frames rendered before measuring")
-      ->check(CLI::Range(0u, 10000u))
+      ->check(whole_number(0, 10000))
       ->capture_default_str();
   profile_cmd->add_option("--csv", profile.csv, "write one row per pass per frame");
   profile_cmd->add_option("--trace", profile.trace,
@@ -114,16 +154,16 @@ int main(int argc, char** argv) {
       app.add_subcommand("bench", "the thesis's benchmark: 3 views x optimisation configurations");
   add_size_options(*bench_cmd, bench.width, bench.height, "image");
   bench_cmd->add_option("--frames", bench.frames, "frames measured per cell (median)")
-      ->check(CLI::Range(1u, 10000u))
+      ->check(whole_number(1, 10000))
       ->capture_default_str();
   bench_cmd->add_option("--warmup", bench.warmup, "frames rendered before measuring each cell")
-      ->check(CLI::Range(0u, 1000u))
+      ->check(whole_number(0, 1000))
       ->capture_default_str();
   bench_cmd
       ->add_option("--rounds", bench.rounds,
                    "measure the whole matrix this many times, interleaved; each cell keeps "
                    "its fastest median (shields the ratios from a busy machine)")
-      ->check(CLI::Range(1u, 100u))
+      ->check(whole_number(1, 100))
       ->capture_default_str();
   bench_cmd->add_option("--resolutions", bench.resolutions, "resolutions of the per-pass table")
       ->capture_default_str();
@@ -141,6 +181,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}))
       ->capture_default_str();
   demo_cmd->add_option("--frames", demo.frames, "exit after this many frames (0: when closed)")
+      ->check(whole_number(0, 4294967295))
       ->capture_default_str();
   demo_cmd->add_option("--screenshot", demo.screenshot,
                        "after the last frame (and on F12), save the presented image (.png) or "
@@ -148,8 +189,10 @@ int main(int argc, char** argv) {
   demo_cmd->add_flag("--no-ui", demo.no_ui, "hide the panels");
   add_set_option(*demo_cmd, demo.sets, "after the scene file");
   demo_cmd->add_option("--resize-at", demo.resize_at, "FRAME:WxH, resize the window then (tests)");
-  demo_cmd->add_option("--minimize-at", demo.minimize_at,
-                       "minimise the window at this frame and restore it 3 frames later (tests)");
+  demo_cmd
+      ->add_option("--minimize-at", demo.minimize_at,
+                   "minimise the window at this frame and restore it 3 frames later (tests)")
+      ->check(whole_number(0, 2147483647));
   add_gpu_options(*demo_cmd, demo.gpu);
 
   BakeNoiseOptions bake;
@@ -165,6 +208,7 @@ int main(int argc, char** argv) {
 
   CLI::App* keys_cmd =
       app.add_subcommand("scene-keys", "print every scene key as a Markdown table");
+  refuse_empty_values(app);
 
   // CLI11 would only say "a subcommand is required" for a mistyped one; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -202,6 +246,9 @@ int main(int argc, char** argv) {
       return k_exit_ok;
     }
   } catch (const InputError& e) {
+    std::fprintf(stderr, "nimbus: %s\n", e.what());
+    return k_exit_bad_input;
+  } catch (const EnvSwitchError& e) {  // NIMBUS_VALIDATION=maybe
     std::fprintf(stderr, "nimbus: %s\n", e.what());
     return k_exit_bad_input;
   } catch (const std::exception& e) {

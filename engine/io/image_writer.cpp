@@ -53,13 +53,22 @@ std::optional<ImageFileFormat> image_format_for(const fs::path& path) {
 }
 
 ImageFileFormat check_output_path(const fs::path& path) {
+  if (path.empty()) throw IoError("the output file name is empty");
+  if (!path.has_filename())  // "frames/": a folder, where a file name belongs
+    throw IoError("output '" + path.string() + "' ends in '/'; give a file name (e.g. " +
+                  (path / "frame.png").string() + ")");
   auto format = image_format_for(path);
   if (!format)
     throw IoError("output '" + path.string() + "' has an unknown extension; use .png or .exr");
   fs::path parent = path.parent_path();
   if (parent.empty()) parent = ".";
   std::error_code ec;
-  if (!fs::is_directory(parent, ec))
+  const fs::file_status folder = fs::status(parent, ec);
+  if (fs::exists(folder) && !fs::is_directory(folder))
+    throw IoError("output folder '" + parent.string() + "' is a file, not a folder");
+  if (ec && ec != std::errc::no_such_file_or_directory)  // a file on the way, a symlink loop
+    throw IoError("output folder '" + parent.string() + "' cannot be used: " + ec.message());
+  if (!fs::is_directory(folder))
     throw IoError("output folder '" + parent.string() + "' does not exist");
   if (fs::is_directory(path, ec)) throw IoError("output '" + path.string() + "' is a folder");
   return *format;

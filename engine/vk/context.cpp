@@ -8,16 +8,12 @@
 #include <stdexcept>
 
 #include "vk/check.h"
+#include "vk/env_switch.h"
 
 namespace nimbus {
 namespace {
 
 constexpr const char* k_validation_layer = "VK_LAYER_KHRONOS_validation";
-
-bool env_flag(const char* name) {
-  const char* value = std::getenv(name);
-  return value && *value && std::strcmp(value, "0") != 0;
-}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -87,7 +83,7 @@ std::string unsuitable_reason(VkPhysicalDevice device) {
 }  // namespace
 
 Context::Context(ContextOptions options) {
-  validation_ = options.validation || env_flag("NIMBUS_VALIDATION");
+  validation_ = env_switch("NIMBUS_VALIDATION") || options.validation;
   std::string wanted = options.device_name;
   if (wanted.empty())
     if (const char* env = std::getenv("NIMBUS_DEVICE")) wanted = env;

@@ -15,7 +15,8 @@ namespace nimbus {
 
 struct ContextOptions {
   // Turns on VK_LAYER_KHRONOS_validation with synchronization validation. Also enabled by the
-  // environment variable NIMBUS_VALIDATION=1.
+  // environment variable NIMBUS_VALIDATION=1 (true, yes, on; 0, false, no, off leave it to this
+  // flag; any other value throws EnvSwitchError, see vk/env_switch.h).
   bool validation = false;
   // Case-insensitive substring of the device name to use ("llvmpipe", "NVIDIA"). Empty: prefer a
   // discrete GPU, then integrated, virtual, CPU. Also read from NIMBUS_DEVICE when empty.
