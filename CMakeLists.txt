@@ -11,6 +11,7 @@ endif()
 
 option(NIMBUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NIMBUS_TESTS "Build the tests" ON)
+option(NIMBUS_FUZZ "Build the scene-loader fuzzer (tests/fuzz; clang, libFuzzer)" OFF)
 
 # -Wextra minus missing-field-initializers: `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` (sType first,
 # the rest zero) is the Vulkan idiom and would warn on every struct.
@@ -72,4 +73,7 @@ endif()
 if(NIMBUS_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(NIMBUS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -15,6 +15,9 @@ packages=(
   nlohmann-json3-dev libcli11-dev libgtest-dev
   # a display for the windowed tests
   xvfb xauth
+  # the scene-loader fuzzer: clang (bookworm's default, 14) and its runtimes, which hold libFuzzer
+  # (-fsanitize=fuzzer) and the sanitizers it runs with
+  clang libclang-rt-dev
 )
 
 missing=()

@@ -68,6 +68,8 @@ nimbus_test(input_files_test LAYERS io SOURCES input_files_test.cpp)
 nimbus_test(env_switch_test LAYERS vk SOURCES env_switch_test.cpp)
 nimbus_test(input_cli_test GPU LAYERS io SOURCES input_cli_test.cpp)
 add_dependencies(input_cli_test nimbus)
+# What the scene fuzzer found (tests/fuzz/regressions/), as ordinary GPU-free cases.
+nimbus_test(fuzz_regressions_test LAYERS io SOURCES fuzz/regressions_test.cpp)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.
