@@ -70,6 +70,11 @@ nimbus_test(input_cli_test GPU LAYERS io SOURCES input_cli_test.cpp)
 add_dependencies(input_cli_test nimbus)
 # What the scene fuzzer found (tests/fuzz/regressions/), as ordinary GPU-free cases.
 nimbus_test(fuzz_regressions_test LAYERS io SOURCES fuzz/regressions_test.cpp)
+nimbus_test(bench_test GPU LAYERS timing SOURCES bench_test.cpp)
+add_dependencies(bench_test nimbus)
+nimbus_test(bench_report_test LAYERS timing SOURCES bench_report_test.cpp)
+nimbus_test(compare_test LAYERS timing SOURCES compare_test.cpp)
+add_dependencies(compare_test nimbus)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "graph/shader_check.h"
+#include "passes/fetch_probe_pass.h"
 #include "passes/noise_bake_pass.h"
 #include "passes/weather_pass.h"
 #include "renderer/frame_graph.h"
@@ -72,6 +73,8 @@ TEST(ShaderBindings, ReflectionGivesBindingsTypesAndPushConstantSizes) {
   EXPECT_EQ(parse_reflection(shaders::reflection("bake_base_noise")).push_constant_bytes,
             sizeof(gpu::NoiseBakeParams));
   EXPECT_TRUE(parse_reflection(shaders::reflection("downsample_3d")).bindings[0].readonly);
+  EXPECT_EQ(parse_reflection(shaders::reflection("fetch_probe")).push_constant_bytes,
+            sizeof(gpu::FetchProbeParams));
 }
 
 // What the real shaders do not use: see tests/shaders/test_reflection.comp.
@@ -113,6 +116,21 @@ TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
       EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
       EXPECT_EQ(graph.find_pass(temporal ? "reprojection" : "accumulate") >= 0, true);
     }
+  // The graph `nimbus bench` measures the device's fetch rate with: both probe variants over the
+  // base noise.
+  {
+    RenderGraph graph;
+    CloudTextureHandles textures;
+    add_noise_bake_passes(graph, textures);
+    add_fetch_probe_pass(graph, "fetch probe (coherent)", textures.base,
+                         fetch_probe_params(16, 8, false, 128));
+    add_fetch_probe_pass(graph, "fetch probe (coherent, level 2)", textures.base,
+                         fetch_probe_params(16, 8, false, 128, 2.0f));
+    add_fetch_probe_pass(graph, "fetch probe (random)", textures.base,
+                         fetch_probe_params(16, 8, true, 128));
+    EXPECT_EQ(check_shaders(graph, &shaders::reflection), graph.passes().size());
+    for (const PassDecl& pass : graph.passes()) used.insert(pass.shader);
+  }
   // Together the graphs use every shader Nimbus ships, so every shader was checked.
   std::set<std::string> all;
   for (std::string_view name : shaders::names()) all.insert(std::string(name));

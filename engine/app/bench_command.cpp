@@ -1,8 +1,9 @@
 // nimbus bench: the thesis's experiment (8.4). Three views x the optimisation configurations,
 // each the median GPU frame time of N frames after warm-up, with speed-ups against "no
 // optimisation" measured in the same run; the work counted per frame; the cost of each pass at
-// several resolutions and the transient memory with and without aliasing. Writes bench.md,
-// bench.csv and speedups.svg.
+// several resolutions and the memory of the frame's graph at each; the device's own 3D fetch rate
+// (the fetch probe) and the cloud pass's achieved fetch rate as a fraction of it. Writes
+// bench.md, bench.csv, memory.csv, speedups.svg and fetch_fraction.svg.
 #include <cstdio>
 #include <ctime>
 #include <functional>
@@ -10,10 +11,12 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/fetch_probe.h"
 #include "app/progress.h"
 #include "io/atomic_file.h"
 #include "renderer/frame_params.h"
 #include "renderer/renderer.h"
+#include "timing/bench_report.h"
 #include "timing/capture_files.h"
 #include "vk/context.h"
 
@@ -75,6 +78,7 @@ void check_overrides(const std::vector<std::string>& sets) {
 
 struct Cell {
   double ms = 0;
+  double cloud_ms = 0;  // the cloud pass, same frames
   gpu::CloudCounters counters{};
 };
 
@@ -160,7 +164,7 @@ int run_bench(const BenchOptions& options) {
   Renderer renderer(context);
   Progress progress("measurement");
   const uint32_t total =
-      static_cast<uint32_t>(configs().size() * 3 * options.rounds + resolutions.size());
+      static_cast<uint32_t>(configs().size() * 3 * options.rounds + resolutions.size() + 1);
   uint32_t done = 0;
 
   std::vector<std::array<Cell, 3>> table(configs().size());
@@ -179,7 +183,8 @@ int run_bench(const BenchOptions& options) {
         std::vector<double> ms;
         for (const FrameTiming& f : r.frames) ms.push_back(f.gpu_ms);
         double cell_ms = median(ms);
-        if (round == 0 || cell_ms < table[c][v].ms) table[c][v] = {cell_ms, r.counters};
+        if (round == 0 || cell_ms < table[c][v].ms)
+          table[c][v] = {cell_ms, pass_median_ms(r, "cloud trace"), r.counters};
         device = r.device;
         driver = r.driver;
         progress(++done, total);
@@ -197,6 +202,18 @@ int run_bench(const BenchOptions& options) {
     progress(++done, total);
   }
 
+  // The device's own fetch rate, after the matrix: the store holds the noise by now.
+  const FetchProbeResult probe = measure_fetch_rate(renderer, options.frames, options.warmup);
+  progress(++done, total);
+  FetchRateTable fetches;
+  for (const Config& c : configs()) fetches.configurations.push_back(c.name);
+  for (const char* t : k_view_titles) fetches.views.push_back(t);
+  for (const auto& row : table) {
+    fetches.cells.emplace_back();
+    for (const Cell& cell : row)
+      fetches.cells.back().push_back(fetch_rate(cell.counters, cell.cloud_ms, probe));
+  }
+
   char date[32];
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
@@ -212,7 +229,8 @@ int run_bench(const BenchOptions& options) {
   for (const char* t : k_view_titles) md << " " << t << " ms | FPS | x |";
   md << "\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   csv << "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,light_"
-         "samples\n";
+         "samples,cloud_ms,fetches_3d,fetches_2d,fetches_3d_per_s,probe_3d_per_s,probe_coherent_3d_"
+         "per_s,probe_cached_3d_per_s,probe_random_3d_per_s,fraction_of_probe\n";
   for (size_t c = 0; c < table.size(); ++c) {
     md << "| " << configs()[c].name << " |";
     for (int v = 0; v < 3; ++v) {
@@ -223,7 +241,12 @@ int run_bench(const BenchOptions& options) {
       csv << '"' << configs()[c].name << "\"," << k_views[v] << "," << cell.ms << ","
           << 1000.0 / cell.ms << "," << speedup << "," << cell.counters.rays << ","
           << cell.counters.steps << "," << cell.counters.density_samples << ","
-          << cell.counters.cheap_samples << "," << cell.counters.light_samples << "\n";
+          << cell.counters.cheap_samples << "," << cell.counters.light_samples;
+      const FetchRate& f = fetches.cells[c][v];
+      csv << "," << cell.cloud_ms << "," << f.fetches_3d << "," << f.fetches_2d << ","
+          << f.per_second << "," << probe.limit() << "," << probe.coherent.per_second() << ","
+          << probe.cached.per_second() << "," << probe.random.per_second() << "," << f.fraction
+          << "\n";
     }
     md << "\n";
   }
@@ -258,13 +281,20 @@ int run_bench(const BenchOptions& options) {
   for (const ProfileResult& r : by_resolution)
     md << " " << fmt("%.2f", r.transient_bytes_unaliased / 1048576.0) << " MiB |";
   md << "\n";
+  std::vector<MemoryFigures> memory;
+  for (const ProfileResult& r : by_resolution) memory.push_back(r.memory);
+  md << "\n" << memory_markdown(resolutions, memory) << "\n" << fetch_rate_markdown(probe, fetches);
 
   const std::filesystem::path dir = options.out_dir;
   write_text(dir / "bench.md", md.str());
   write_text(dir / "bench.csv", csv.str());
+  write_text(dir / "memory.csv", memory_csv(resolutions, memory));
   write_text(dir / "speedups.svg", speedup_chart(table));
+  write_text(dir / "fetch_fraction.svg", fetch_fraction_svg(fetches));
   std::printf("%s", md.str().c_str());
-  std::fprintf(stderr, "wrote bench.md, bench.csv, speedups.svg to %s\n", options.out_dir.c_str());
+  std::fprintf(stderr,
+               "wrote bench.md, bench.csv, memory.csv, speedups.svg, fetch_fraction.svg to %s\n",
+               options.out_dir.c_str());
   return exit_status(context);
 }
 

@@ -75,6 +75,16 @@ struct BenchOptions {
   std::vector<std::string> sets;  // --set KEY=VALUE over every benchmark view
 };
 
+// nimbus compare A B: GPU-free.
+struct CompareOptions {
+  std::string a, b;              // A is the reference
+  std::string space = "linear";  // linear | display (image_metrics.h)
+  double peak = 0;               // PSNR peak; 0: the largest value of A (linear), 1 (display)
+  float exposure = 1;            // an EXR's exposure before the display curve
+  std::string diff;              // heat map of the error (.png), when given
+  double min_psnr = -1;          // exit 1 below this (dB), when >= 0
+};
+
 struct DemoOptions {
   GpuOptions gpu;
   std::string scene;
@@ -93,6 +103,7 @@ int run_render(const RenderOptions& options);
 int run_demo(const DemoOptions& options);
 int run_profile(const ProfileOptions& options);
 int run_bench(const BenchOptions& options);
+int run_compare(const CompareOptions& options);
 
 // A scene file, or the name of a shipped scene (empty: the default), then `--set` overrides.
 Scene resolve_scene(const std::string& name, const std::vector<std::string>& overrides = {});

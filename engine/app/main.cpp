@@ -167,7 +167,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bench_cmd->add_option("--resolutions", bench.resolutions, "resolutions of the per-pass table")
       ->capture_default_str();
-  bench_cmd->add_option("--out-dir", bench.out_dir, "folder for bench.md, bench.csv, speedups.svg")
+  bench_cmd
+      ->add_option("--out-dir", bench.out_dir,
+                   "folder for bench.md, bench.csv, memory.csv, speedups.svg, fetch_fraction.svg")
       ->capture_default_str();
   add_set_option(*bench_cmd, bench.sets,
                  "in every benchmark view (not the switches the configurations set)");
@@ -200,6 +202,29 @@ int main(int argc, char** argv) {
   bake_cmd->add_option("--out", bake.out, "folder to write base.nvol, detail.nvol, noise2d.nvol")
       ->required();
   add_gpu_options(*bake_cmd, bake.gpu);
+
+  CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "PSNR, RMSE and largest error of image B against reference A (EXR or PNG)");
+  compare_cmd->add_option("A", compare.a, "reference image (.exr or .png)")->required();
+  compare_cmd->add_option("B", compare.b, "image to compare with it")->required();
+  compare_cmd
+      ->add_option("--space", compare.space,
+                   "linear: RGB radiance (PNG decoded from sRGB); display: sRGB as shown (EXR "
+                   "through the tonemap curve)")
+      ->check(CLI::IsMember({"linear", "display"}))
+      ->capture_default_str();
+  compare_cmd
+      ->add_option("--peak", compare.peak,
+                   "PSNR peak (default: A's largest value; 1 in display space)")
+      ->check(CLI::PositiveNumber);
+  compare_cmd
+      ->add_option("--exposure", compare.exposure, "an EXR's exposure before the display curve")
+      ->check(CLI::Range(0.01f, 100.0f))
+      ->capture_default_str();
+  compare_cmd->add_option("--diff", compare.diff, "write a heat map of the error (.png)");
+  compare_cmd->add_option("--min-psnr", compare.min_psnr, "exit 1 when the PSNR is below this (dB)")
+      ->check(CLI::NonNegativeNumber);
 
   GpuOptions devices;
   CLI::App* devices_cmd =
@@ -240,6 +265,7 @@ int main(int argc, char** argv) {
     if (demo_cmd->parsed()) return run_demo(demo);
     if (profile_cmd->parsed()) return run_profile(profile);
     if (bench_cmd->parsed()) return run_bench(bench);
+    if (compare_cmd->parsed()) return run_compare(compare);
     if (devices_cmd->parsed()) return run_devices(devices);
     if (keys_cmd->parsed()) {
       std::printf("%s", scene_keys_markdown().c_str());

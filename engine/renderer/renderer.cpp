@@ -6,6 +6,7 @@
 #include "nimbus_shaders.h"
 #include "passes/readback_pass.h"
 #include "passes/texture_transfer_pass.h"
+#include "renderer/graph_memory.h"
 #include "vk/context.h"
 
 namespace nimbus {
@@ -65,6 +66,7 @@ RenderResult Renderer::execute(const RenderRequest& request, const ProgressFn& p
   if (profile) {
     profile->transient_bytes = runner_.gpu().plan().transient_bytes;
     profile->transient_bytes_unaliased = runner_.gpu().plan().transient_bytes_unaliased;
+    profile->memory = graph_memory(runner_.gpu());
     profile->device = context_.device_name();
     profile->driver = context_.driver_info();
   }

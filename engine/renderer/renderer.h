@@ -85,6 +85,8 @@ class Renderer {
   // The runner every frame of this renderer goes through; the demo runs its own frames on it.
   FrameRunner& runner() { return runner_; }
   const PersistentStore& store() const { return store_; }
+  // Host buffers for a graph of one's own run on runner() (the fetch-rate probe).
+  HostBuffers host_buffers() { return HostBuffers(context_, allocator_); }
 
  private:
   RenderResult execute(const RenderRequest& request, const ProgressFn& progress,

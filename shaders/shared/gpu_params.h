@@ -100,6 +100,20 @@ struct DownsampleParams {
 };
 NIMBUS_SIZE(DownsampleParams, 16)
 
+// fetch_probe.comp (nimbus bench): `fetches` trilinear fetches per invocation from a 3D volume,
+// along a straight walk (coherent, as a ray march reads) or at hashed positions (random).
+struct FetchProbeParams {
+  vec4 step;     // xyz: texture-space step between one walk's fetches; w unused
+  vec2 spacing;  // texture-space offset between neighbouring invocations' walks (x, y)
+  uint width;    // invocations along x and y; the sums buffer holds width * height floats
+  uint height;
+  uint fetches;  // per invocation
+  uint random;   // 0: coherent walk, 1: hashed positions
+  float lod;     // mip level fetched (0: full size; 2: a 128^3 volume's 32^3 level)
+  uint pad0;
+};
+NIMBUS_SIZE(FetchProbeParams, 48)
+
 // weather.comp: coverage / precipitation / type from tiling noise.   [5.3]
 struct WeatherParams {
   vec4 bias;  // x coverage, y precipitation, z type: added before clamping, each in [-1, 1]

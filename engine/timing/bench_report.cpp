@@ -1,0 +1,182 @@
+#include "timing/bench_report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "timing/capture_files.h"
+#include "timing/fetch_counts.h"
+
+namespace nimbus {
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string mib(VkDeviceSize bytes) {
+  return fmt("%.2f", double(bytes) / 1048576.0);
+}
+
+// Fetches per second with an SI prefix: "1.23 G".
+std::string rate(double per_second) {
+  const char* prefixes[] = {"", "k", "M", "G", "T"};
+  int i = 0;
+  while (per_second >= 1000.0 && i < 4) {
+    per_second /= 1000.0;
+    ++i;
+  }
+  return fmt("%.3g", per_second) + " " + prefixes[i];
+}
+
+}  // namespace
+
+double FetchProbeResult::limit() const {
+  return std::max({coherent.per_second(), cached.per_second(), random.per_second()});
+}
+
+FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
+                     const FetchProbeResult& probe) {
+  FetchRate r;
+  r.fetches_3d = cloud_fetches_3d(counters);
+  r.fetches_2d = cloud_fetches_2d(counters);
+  r.cloud_ms = cloud_ms;
+  r.per_second = cloud_ms > 0 ? double(r.fetches_3d) / (cloud_ms * 1e-3) : 0.0;
+  const double limit = probe.limit();
+  r.fraction = limit > 0 ? r.per_second / limit : 0.0;
+  return r;
+}
+
+double pass_median_ms(const ProfileResult& profile, const std::string& prefix) {
+  std::vector<double> per_frame;
+  for (const FrameTiming& f : profile.frames) {
+    double sum = 0;
+    bool found = false;
+    for (const PassTiming& p : f.passes)
+      if (p.name.rfind(prefix, 0) == 0) {
+        sum += p.gpu_ms;
+        found = true;
+      }
+    if (found) per_frame.push_back(sum);
+  }
+  return median(per_frame);
+}
+
+std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTable& table) {
+  std::ostringstream md;
+  md << "## Fetch rate\n\n"
+     << "The device's own trilinear 3D-fetch rate, measured by the fetch probe (" << probe.volume
+     << ", mip 0, "
+     << "each pass the median GPU time of the measured frames):\n\n"
+     << "| probe | fetches | ms | fetches/s |\n|---|---:|---:|---:|\n"
+     << "| coherent walks, level 0 (as the march's rays) | " << probe.coherent.fetches << " | "
+     << fmt("%.3f", probe.coherent.ms) << " | " << rate(probe.coherent.per_second()) << " |\n"
+     << "| coherent walks, level 2 (cache-resident) | " << probe.cached.fetches << " | "
+     << fmt("%.3f", probe.cached.ms) << " | " << rate(probe.cached.per_second()) << " |\n"
+     << "| random positions, level 0 | " << probe.random.fetches << " | "
+     << fmt("%.3f", probe.random.ms) << " | " << rate(probe.random.per_second()) << " |\n\n"
+     << "The device's limit is the fastest of them, " << rate(probe.limit())
+     << "fetches/s: the cloud pass reads level 0 of the base volume for its march, but its "
+        "light cone reads levels 0.5 to 3 and the detail volume is 32^3, so much of what it "
+        "fetches is cache-resident.\n\n"
+     << "The cloud pass's 3D fetches (2 per full density sample, 1 per cheap sample; "
+        "`engine/timing/fetch_counts.h`) per second of its GPU time, as a fraction of the "
+        "device's limit. 2D fetches (weather map, curl) are counted beside them, not in "
+        "the fraction.\n\n"
+     << "| configuration | view | cloud pass ms | 3D fetches | 2D fetches | 3D fetches/s | "
+        "of the probe |\n|---|---|---:|---:|---:|---:|---:|\n";
+  for (size_t c = 0; c < table.cells.size(); ++c)
+    for (size_t v = 0; v < table.cells[c].size(); ++v) {
+      const FetchRate& r = table.cells[c][v];
+      md << "| " << table.configurations[c] << " | " << table.views[v] << " | "
+         << fmt("%.2f", r.cloud_ms) << " | " << r.fetches_3d << " | " << r.fetches_2d << " | "
+         << rate(r.per_second) << " | " << fmt("%.1f", 100.0 * r.fraction) << "% |\n";
+    }
+  md << "\n![fetch-rate fraction](fetch_fraction.svg)\n";
+  return md.str();
+}
+
+std::string fetch_fraction_svg(const FetchRateTable& table) {
+  const int width = 900, height = 420, left = 60, bottom = 150, top = 30;
+  double max_percent = 100;
+  for (const auto& row : table.cells)
+    for (const FetchRate& r : row) max_percent = std::max(max_percent, 100.0 * r.fraction);
+  const double scale = (height - bottom - top) / max_percent;
+  const char* colors[3] = {"#4e79a7", "#f28e2b", "#59a14f"};
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"" << left << "\" y=\"18\" font-size=\"14\">Cloud pass 3D fetch rate, % of "
+      << "the device's probe rate (dashed: 50%)</text>\n";
+  const double baseline = height - bottom;
+  for (double tick = 0; tick <= max_percent + 1e-9; tick += 25) {
+    const double y = baseline - tick * scale;
+    svg << "<line x1=\"" << left << "\" x2=\"" << width - 20 << "\" y1=\"" << y << "\" y2=\"" << y
+        << "\" stroke=\"#ddd\"/><text x=\"" << left - 8 << "\" y=\"" << y + 4
+        << "\" text-anchor=\"end\">" << tick << "%</text>\n";
+  }
+  const double y50 = baseline - 50 * scale;
+  svg << "<line x1=\"" << left << "\" x2=\"" << width - 20 << "\" y1=\"" << y50 << "\" y2=\"" << y50
+      << "\" stroke=\"#c33\" stroke-dasharray=\"6,4\"/>\n";
+  const size_t groups = std::max<size_t>(table.cells.size(), 1);
+  const double group = double(width - left - 20) / groups;
+  for (size_t c = 0; c < table.cells.size(); ++c) {
+    const double x0 = left + c * group + group * 0.15;
+    const double bar = group * 0.7 / std::max<size_t>(table.cells[c].size(), 1);
+    for (size_t v = 0; v < table.cells[c].size(); ++v) {
+      const double percent = 100.0 * table.cells[c][v].fraction;
+      svg << "<rect x=\"" << x0 + v * bar << "\" y=\"" << baseline - percent * scale
+          << "\" width=\"" << bar - 1 << "\" height=\"" << percent * scale << "\" fill=\""
+          << colors[v % 3] << "\"><title>" << table.configurations[c] << ", " << table.views[v]
+          << ": " << fmt("%.1f", percent) << "%</title></rect>\n";
+    }
+    svg << "<text transform=\"translate(" << x0 + group * 0.35 << "," << baseline + 12
+        << ") rotate(40)\">" << table.configurations[c] << "</text>\n";
+  }
+  for (size_t v = 0; v < table.views.size(); ++v)
+    svg << "<rect x=\"" << width - 200 << "\" y=\"" << 30 + 18 * v
+        << "\" width=\"12\" height=\"12\" fill=\"" << colors[v % 3] << "\"/><text x=\""
+        << width - 182 << "\" y=\"" << 40 + 18 * v << "\">" << table.views[v] << "</text>\n";
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+std::string memory_markdown(const std::vector<std::pair<uint32_t, uint32_t>>& resolutions,
+                            const std::vector<MemoryFigures>& memory) {
+  std::ostringstream md;
+  md << "## Memory by resolution (all optimisations, 40° view)\n\n"
+     << "Device memory of the frame's graph, MiB. Transient: images and buffers that live "
+        "within a frame (aliased: disjoint lifetimes share memory, as the renderer runs; not "
+        "aliased: each its own). History: both images of each reprojection history. "
+        "Persistent: the noise volumes and the weather map, kept across frames. Host: staging "
+        "and readback buffers. Total: with aliasing.\n\n"
+     << "| resolution | transient, aliased | transient, not aliased | history | persistent | "
+        "host (staging, readback) | total |\n|---|---:|---:|---:|---:|---:|---:|\n";
+  for (size_t i = 0; i < resolutions.size() && i < memory.size(); ++i) {
+    const MemoryFigures& m = memory[i];
+    md << "| " << resolutions[i].first << "x" << resolutions[i].second << " | " << mib(m.transient)
+       << " | " << mib(m.transient_unaliased) << " | " << mib(m.history) << " | "
+       << mib(m.persistent) << " | " << mib(m.host) << " | " << mib(m.total()) << " |\n";
+  }
+  return md.str();
+}
+
+std::string memory_csv(const std::vector<std::pair<uint32_t, uint32_t>>& resolutions,
+                       const std::vector<MemoryFigures>& memory) {
+  std::ostringstream csv;
+  csv << "width,height,transient_bytes,transient_unaliased_bytes,history_bytes,persistent_bytes,"
+         "host_bytes,total_bytes\n";
+  for (size_t i = 0; i < resolutions.size() && i < memory.size(); ++i) {
+    const MemoryFigures& m = memory[i];
+    csv << resolutions[i].first << "," << resolutions[i].second << "," << m.transient << ","
+        << m.transient_unaliased << "," << m.history << "," << m.persistent << "," << m.host << ","
+        << m.total() << "\n";
+  }
+  return csv.str();
+}
+
+}  // namespace nimbus

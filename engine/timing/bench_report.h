@@ -1,0 +1,69 @@
+// The parts of `nimbus bench`'s report beyond the speed-ups: the device's own 3D fetch rate
+// (measured by the fetch probe), the cloud pass's achieved fetch rate as a fraction of it, and
+// the memory of the frame's graph per resolution. Markdown, CSV and an SVG chart, from plain
+// numbers, so they can be tested without a GPU.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "shared/gpu_params.h"
+#include "timing/profile_result.h"
+
+namespace nimbus {
+
+// One probe pass: `fetches` trilinear 3D fetches in a median of `ms` GPU milliseconds.
+struct FetchProbeVariant {
+  uint64_t fetches = 0;
+  double ms = 0;
+  double per_second() const { return ms > 0 ? double(fetches) / (ms * 1e-3) : 0.0; }
+};
+
+// The device's limit is the fastest variant: the cloud pass reads level 0 of the base volume,
+// but its light cone mostly coarser levels and the detail volume is small, so cache-resident
+// fetches bound what it can reach.
+struct FetchProbeResult {
+  FetchProbeVariant coherent;  // level 0: straight walks side by side, as the cloud march reads
+  FetchProbeVariant cached;    // the same walks on level 2 (32^3): cache-resident
+  FetchProbeVariant random;    // level 0 at hashed positions: the texture cache rarely helps
+  std::string volume;          // what was sampled, e.g. "128x128x128 rgba8, linear, repeat"
+  double limit() const;        // fetches/s of the fastest variant
+};
+
+// The cloud pass of one bench cell, against the probe's limit.
+struct FetchRate {
+  uint64_t fetches_3d = 0;  // timing/fetch_counts.h
+  uint64_t fetches_2d = 0;
+  double cloud_ms = 0;    // median GPU time of the cloud pass
+  double per_second = 0;  // fetches_3d / cloud time
+  double fraction = 0;    // per_second / probe.limit()
+};
+FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
+                     const FetchProbeResult& probe);
+
+// Median GPU time over the frames of the passes whose name starts with `prefix` (summed per
+// frame, when several do); 0 when none does.
+double pass_median_ms(const ProfileResult& profile, const std::string& prefix);
+
+struct FetchRateTable {
+  std::vector<std::string> configurations;
+  std::vector<std::string> views;
+  std::vector<std::vector<FetchRate>> cells;  // [configuration][view]
+};
+
+// "## Fetch rate" of bench.md: the probe's two rates, then per cell the cloud pass's fetches,
+// time, rate and fraction of the probe.
+std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTable& table);
+// Grouped bars of the fraction (percent of the probe), one group per configuration, with the
+// 50% line the speed goal names.
+std::string fetch_fraction_svg(const FetchRateTable& table);
+
+// "## Memory by resolution" of bench.md and memory.csv: one row per resolution.
+std::string memory_markdown(const std::vector<std::pair<uint32_t, uint32_t>>& resolutions,
+                            const std::vector<MemoryFigures>& memory);
+std::string memory_csv(const std::vector<std::pair<uint32_t, uint32_t>>& resolutions,
+                       const std::vector<MemoryFigures>& memory);
+
+}  // namespace nimbus

@@ -1,0 +1,64 @@
+// The parts of nimbus bench's report that are arithmetic (timing/bench_report.h), on numbers
+// made up here: the fetch-rate fraction, a pass's median, the memory table. No GPU.
+#include <gtest/gtest.h>
+
+#include "timing/bench_report.h"
+
+namespace nimbus {
+namespace {
+
+TEST(BenchReport, FractionIsTheCloudPassRateOverTheFastestProbe) {
+  FetchProbeResult probe{
+      .coherent = {1'000'000, 20.0}, .cached = {1'000'000, 10.0}, .random = {1'000'000, 40.0}};
+  EXPECT_DOUBLE_EQ(probe.coherent.per_second(), 5e7);
+  EXPECT_DOUBLE_EQ(probe.random.per_second(), 2.5e7);
+  EXPECT_DOUBLE_EQ(probe.limit(), 1e8);  // the fastest variant
+  gpu::CloudCounters c{};
+  c.steps = 100;
+  c.density_samples = 1000;
+  c.cheap_samples = 500;
+  c.light_samples = 300;
+  FetchRate r = fetch_rate(c, 5.0, probe);  // 2500 3D fetches in 5 ms: 5e5 a second
+  EXPECT_EQ(r.fetches_3d, 2500u);
+  EXPECT_EQ(r.fetches_2d, 1400u);
+  EXPECT_DOUBLE_EQ(r.per_second, 5e5);
+  EXPECT_DOUBLE_EQ(r.fraction, 5e-3);
+  FetchRateTable table{{"all"}, {"horizon"}, {{r}}};
+  const std::string md = fetch_rate_markdown(probe, table);
+  EXPECT_NE(md.find("| all | horizon | 5.00 | 2500 | 1400 | 500 k | 0.5% |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 10.000 | 100 M |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 20.000 | 50 M |"), std::string::npos) << md;
+}
+
+TEST(BenchReport, PassMedianSumsThePassesOfAPrefixPerFrame) {
+  ProfileResult p;
+  for (double ms : {3.0, 1.0, 2.0}) {
+    FrameTiming f;
+    f.passes = {{0, "sky", 0, 9.0, 0},
+                {1, "cloud trace (quarter)", 0, ms, 0},
+                {2, "cloud trace extra", 0, 1.0, 0}};
+    p.frames.push_back(f);
+  }
+  EXPECT_DOUBLE_EQ(pass_median_ms(p, "cloud trace"), 3.0);  // median of 4, 2, 3
+  EXPECT_DOUBLE_EQ(pass_median_ms(p, "sky"), 9.0);
+  EXPECT_DOUBLE_EQ(pass_median_ms(p, "no such pass"), 0.0);
+}
+
+TEST(BenchReport, MemoryTableRowsAddUp) {
+  MemoryFigures m{.transient = 1048576,
+                  .transient_unaliased = 2 * 1048576,
+                  .history = 524288,
+                  .persistent = 3 * 1048576,
+                  .host = 524288};
+  EXPECT_EQ(m.total(), 5u * 1048576);
+  const std::string md = memory_markdown({{320, 180}}, {m});
+  EXPECT_NE(md.find("| 320x180 | 1.00 | 2.00 | 0.50 | 3.00 | 0.50 | 5.00 |"), std::string::npos)
+      << md;
+  EXPECT_EQ(memory_csv({{320, 180}}, {m}),
+            "width,height,transient_bytes,transient_unaliased_bytes,history_bytes,persistent_bytes,"
+            "host_bytes,total_bytes\n320,180,1048576,2097152,524288,3145728,524288,5242880\n");
+}
+
+}  // namespace
+}  // namespace nimbus
