@@ -99,7 +99,7 @@ TEST(DemoCommand, IsListedWithTheOtherCommandsForAMistypedOne) {
   std::string out;
   EXPECT_EQ(run(std::string(NIMBUS_BINARY) + " dmeo", &out), 2) << out;
   EXPECT_NE(out.find("unknown command 'dmeo'; commands: render, profile, bench, demo, bake-noise, "
-                     "devices, scene-keys"),
+                     "compare, devices, scene-keys"),
             std::string::npos)
       << out;
 }
