@@ -97,7 +97,11 @@ int run_render(const RenderOptions& options) {
   };
   if (sequence)
     request.on_frame = [&](uint32_t f, const RenderResult& r) {
-      write(frame_path(options.out, f), r);
+      try {
+        write(frame_path(options.out, f), r);
+      } catch (const IoError& e) {  // a disk failure, not bad input: exit 1 as for one file
+        throw std::runtime_error(e.what());
+      }
     };
   Progress progress;
   RenderResult result;

@@ -15,6 +15,17 @@
 namespace nimbus {
 
 UiLayer::UiLayer(const Context& context, Window& window) : context_(context), window_(window) {
+  try {
+    init();
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+void UiLayer::init() {
+  const Context& context = context_;
+  Window& window = window_;
   window.ensure_swapchain();
   const VkImageLayout layout = access_info(Access::ColorAttachment).layout;
   VkAttachmentDescription color{};
@@ -51,6 +62,7 @@ UiLayer::UiLayer(const Context& context, Window& window) : context_(context), wi
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to wherever the demo runs
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
+  glfw_backend_ = true;
   ImGui_ImplVulkan_InitInfo init{};
   init.Instance = context.instance();
   init.PhysicalDevice = context.physical_device();
@@ -64,19 +76,25 @@ UiLayer::UiLayer(const Context& context, Window& window) : context_(context), wi
   init.CheckVkResultFn = [](VkResult r) { vk_check(r, "ImGui Vulkan backend"); };
   if (!ImGui_ImplVulkan_Init(&init, render_pass_))
     throw std::runtime_error("cannot start Dear ImGui");
+  vulkan_backend_ = true;
   // The font atlas goes up once, on a command buffer of its own.
   CommandRunner upload(context);
-  ImGui_ImplVulkan_CreateFontsTexture(upload.begin());
+  ImGui_ImplVulkan_CreateFontsTexture(upload.begin("the UI's font upload"));
   upload.submit_and_wait();
   ImGui_ImplVulkan_DestroyFontUploadObjects();
   sync_framebuffers();
 }
 
 UiLayer::~UiLayer() {
+  destroy();
+}
+
+void UiLayer::destroy() {
   vkDeviceWaitIdle(context_.device());
-  ImGui_ImplVulkan_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
+  if (vulkan_backend_) ImGui_ImplVulkan_Shutdown();
+  if (glfw_backend_) ImGui_ImplGlfw_Shutdown();
+  if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
+  vulkan_backend_ = glfw_backend_ = false;
   for (VkFramebuffer fb : framebuffers_) vkDestroyFramebuffer(context_.device(), fb, nullptr);
   vkDestroyDescriptorPool(context_.device(), pool_, nullptr);
   vkDestroyRenderPass(context_.device(), render_pass_, nullptr);

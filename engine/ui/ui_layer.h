@@ -34,6 +34,9 @@ class UiLayer {
   void add_pass(RenderGraph& graph, ImageHandle target);
 
  private:
+  void init();
+  void destroy();  // undoes what init() got to, so a failed start leaks nothing
+
   const Context& context_;
   Window& window_;
   VkRenderPass render_pass_ = VK_NULL_HANDLE;
@@ -41,6 +44,7 @@ class UiLayer {
   std::vector<VkFramebuffer> framebuffers_;
   uint32_t generation_ = 0;
   uint32_t image_index_ = 0;
+  bool glfw_backend_ = false, vulkan_backend_ = false;
 };
 
 }  // namespace nimbus

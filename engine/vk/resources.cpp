@@ -145,8 +145,13 @@ Buffer::Buffer(const Context& context, Allocator& allocator, VkDeviceSize size,
   context.set_name(buffer_, VK_OBJECT_TYPE_BUFFER, name_);
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(context.device(), buffer_, &req);
-  memory_ = allocator.allocate(req, use, "buffer '" + name_ + "'");
-  NIMBUS_VK(vkBindBufferMemory(context.device(), buffer_, memory_.memory, 0));
+  try {
+    memory_ = allocator.allocate(req, use, "buffer '" + name_ + "'");
+    NIMBUS_VK(vkBindBufferMemory(context.device(), buffer_, memory_.memory, 0));
+  } catch (...) {
+    reset();  // a constructor that throws runs no destructor: the VkBuffer would leak
+    throw;
+  }
 }
 
 Buffer::~Buffer() {
