@@ -12,6 +12,7 @@
 #include "renderer/frame_params.h"
 #include "vk/check.h"
 #include "vk/env_switch.h"
+#include "vk/fault_injection.h"
 
 namespace {
 
@@ -259,6 +260,10 @@ int main(int argc, char** argv) {
     return k_exit_bad_input;
   }
 
+  if (std::string error = fault::configure_from_environment(); !error.empty()) {
+    std::fprintf(stderr, "nimbus: %s\n", error.c_str());
+    return k_exit_bad_input;
+  }
   try {
     if (render_cmd->parsed()) return run_render(render);
     if (bake_cmd->parsed()) return run_bake_noise(bake);

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <system_error>
 
+#include "vk/fault_injection.h"
+
 namespace nimbus {
 namespace fs = std::filesystem;
 
@@ -15,6 +17,9 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
   temp += ".tmp-" + std::to_string(::getpid());
   try {
     write(temp);
+    // NIMBUS_FAULT=write:N: the disk fills up as the Nth file's last bytes go out.
+    if (fault::should_fail(fault::Site::Write))
+      throw IoError("cannot write " + path.string() + ": " + std::strerror(ENOSPC));
     std::error_code ec;
     fs::rename(temp, path, ec);
     if (ec)

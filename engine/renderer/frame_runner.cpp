@@ -49,7 +49,7 @@ void FrameRunner::build(RenderGraph graph, HostBuffers buffers, const RunnerOpti
 }
 
 double FrameRunner::run_frame(VkSemaphore wait, VkSemaphore signal) {
-  VkCommandBuffer cmd = commands_.begin();
+  VkCommandBuffer cmd = commands_.begin("frame " + std::to_string(frame_));
   if (timer_) timer_->begin_frame(cmd, frame_);
   gpu_->record(cmd, frame_);
   if (timer_) timer_->end_frame(cmd);

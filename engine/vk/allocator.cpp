@@ -1,9 +1,11 @@
 #include "vk/allocator.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "vk/check.h"
 #include "vk/context.h"
+#include "vk/fault_injection.h"
 
 namespace nimbus {
 
@@ -12,6 +14,29 @@ Allocator::Allocator(const Context& context) : context_(context) {
 }
 
 Allocator::~Allocator() = default;
+
+std::string describe_bytes(VkDeviceSize bytes) {
+  char text[32];
+  if (bytes < 1024 * 1024)
+    std::snprintf(text, sizeof text, "%.1f KiB", double(bytes) / 1024);
+  else
+    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024 * 1024));
+  return text;
+}
+
+VulkanError allocation_error(VkResult result, const std::string& what, VkDeviceSize bytes) {
+  const std::string size = " (" + describe_bytes(bytes) + ")";
+  switch (result) {
+    case VK_ERROR_OUT_OF_DEVICE_MEMORY:
+      return VulkanError("out of device memory while allocating " + what + size +
+                             ": try a smaller --width/--height",
+                         result);
+    case VK_ERROR_OUT_OF_HOST_MEMORY:
+      return VulkanError("out of host memory while allocating " + what + size, result);
+    default:
+      return VulkanError("cannot allocate " + what + size + ": " + vk_result_name(result), result);
+  }
+}
 
 uint32_t Allocator::find_type(uint32_t type_bits, MemoryUse use, const std::string& what) const {
   // Preferred flags first, then the bare minimum that still works.
@@ -43,11 +68,10 @@ Allocation Allocator::allocate(const VkMemoryRequirements& requirements, MemoryU
   info.allocationSize = requirements.size;
   info.memoryTypeIndex = find_type(requirements.memoryTypeBits, use, what);
   Allocation out;
-  VkResult result = vkAllocateMemory(context_.device(), &info, nullptr, &out.memory);
-  if (result != VK_SUCCESS)
-    throw VulkanError("cannot allocate " + std::to_string(requirements.size >> 10) + " KiB for " +
-                          what + ": " + vk_result_name(result),
-                      result);
+  VkResult result = fault::should_fail(fault::Site::Allocation)
+                        ? VK_ERROR_OUT_OF_DEVICE_MEMORY
+                        : vkAllocateMemory(context_.device(), &info, nullptr, &out.memory);
+  if (result != VK_SUCCESS) throw allocation_error(result, what, requirements.size);
   out.size = requirements.size;
   if (use != MemoryUse::DeviceLocal)
     NIMBUS_VK(vkMapMemory(context_.device(), out.memory, 0, VK_WHOLE_SIZE, 0, &out.mapped));

@@ -2,6 +2,7 @@
 
 #include "vk/check.h"
 #include "vk/context.h"
+#include "vk/fault_injection.h"
 
 namespace nimbus {
 
@@ -21,11 +22,15 @@ CommandRunner::CommandRunner(const Context& context) : context_(context) {
 }
 
 CommandRunner::~CommandRunner() {
+  // A failed wait can leave the submission pending; the pool cannot go while it runs. (On a
+  // really lost device this returns at once.)
+  if (pending_) vkQueueWaitIdle(context_.queue());
   vkDestroyFence(context_.device(), fence_, nullptr);
   vkDestroyCommandPool(context_.device(), pool_, nullptr);
 }
 
-VkCommandBuffer CommandRunner::begin() {
+VkCommandBuffer CommandRunner::begin(std::string what) {
+  what_ = std::move(what);
   NIMBUS_VK(vkResetCommandBuffer(cmd_, 0));
   VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -54,13 +59,23 @@ void CommandRunner::submit_and_wait(VkSemaphore wait, VkSemaphore signal, uint64
   submit.pWaitSemaphoreInfos = &wait_info;
   submit.signalSemaphoreInfoCount = signal ? 1 : 0;
   submit.pSignalSemaphoreInfos = &signal_info;
-  NIMBUS_VK(vkQueueSubmit2(context_.queue(), 1, &submit, fence_));
-  VkResult result = vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, timeout_ns);
+  VkResult result = vkQueueSubmit2(context_.queue(), 1, &submit, fence_);
+  if (result == VK_SUCCESS) {
+    pending_ = true;
+    result = vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, timeout_ns);
+    // Injected after a real submission: the work is pending, as when a GPU is lost mid-frame.
+    if (fault::should_fail(fault::Site::Submit)) result = VK_ERROR_DEVICE_LOST;
+  }
   if (result == VK_TIMEOUT)
-    throw VulkanError("the GPU did not finish a frame within " +
+    throw VulkanError("the GPU did not finish " + what_ + " within " +
                           std::to_string(timeout_ns / 1000000000ull) + " s",
                       result);
+  if (result == VK_ERROR_DEVICE_LOST)
+    throw VulkanError("the GPU was lost (VK_ERROR_DEVICE_LOST) during " + what_ +
+                          ": a driver crash, a GPU hang or a timeout",
+                      result);
   NIMBUS_VK(result);
+  pending_ = false;
   NIMBUS_VK(vkResetFences(context_.device(), 1, &fence_));
 }
 

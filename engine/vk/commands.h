@@ -5,6 +5,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <string>
 
 namespace nimbus {
 
@@ -17,8 +18,12 @@ class CommandRunner {
   CommandRunner(const CommandRunner&) = delete;
   CommandRunner& operator=(const CommandRunner&) = delete;
 
-  VkCommandBuffer begin();
-  // Ends, submits and waits; `timeout_ns` turns a hung GPU into an error, not a hang.
+  // `what` names the work in errors: "the GPU was lost (VK_ERROR_DEVICE_LOST) during frame 3".
+  VkCommandBuffer begin(std::string what = "the GPU's work");
+  // Ends, submits and waits; `timeout_ns` turns a hung GPU into an error, not a hang. A lost
+  // device (or NIMBUS_FAULT=device-lost:N) throws VulkanError naming the work; the command
+  // buffer may then still be pending, so the owner waits for the device before destroying
+  // what it used (FrameRunner::reset does).
   void submit_and_wait(uint64_t timeout_ns = 60ull * 1000 * 1000 * 1000);
   // The same, waiting on `wait` (at ALL_COMMANDS) first and signalling `signal` after: the
   // swapchain's acquire and present semaphores.
@@ -30,6 +35,8 @@ class CommandRunner {
   VkCommandPool pool_ = VK_NULL_HANDLE;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
+  std::string what_;
+  bool pending_ = false;  // submitted, and the wait for it failed
 };
 
 }  // namespace nimbus
