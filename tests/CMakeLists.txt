@@ -79,6 +79,8 @@ nimbus_test(compare_render_test GPU LAYERS io SOURCES compare_render_test.cpp)
 add_dependencies(compare_render_test nimbus)
 nimbus_test(fault_injection_test GPU LAYERS io SOURCES fault_injection_test.cpp)
 add_dependencies(fault_injection_test nimbus)
+nimbus_test(soak_test GPU LAYERS io SOURCES soak_test.cpp)
+add_dependencies(soak_test nimbus)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

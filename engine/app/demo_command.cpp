@@ -3,14 +3,17 @@
 // generated from the scene key table; timings come from the same PassTimer as `profile`.
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <deque>
 #include <map>
+#include <optional>
 
 #include "app/commands.h"
+#include "app/soak_script.h"
 #include "io/image_writer.h"
 #include "passes/present_pass.h"
 #include "passes/readback_pass.h"
@@ -88,6 +91,81 @@ struct DemoGraph {
   std::string key;
   uint32_t generation = 0;
   bool capture = false;  // this frame is saved as a screenshot
+  uint32_t builds = 0;   // how often the graph was (re)built
+};
+
+// The resident set of this process, from /proc/self/statm (0 where there is no /proc).
+uint64_t resident_kib() {
+  unsigned long pages_total = 0, pages_resident = 0;
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  if (std::fscanf(f, "%lu %lu", &pages_total, &pages_resident) != 2) pages_resident = 0;
+  std::fclose(f);
+  return uint64_t(pages_resident) * uint64_t(sysconf(_SC_PAGESIZE)) / 1024;
+}
+
+// `--soak SEED`: applies the script's events and counts what they did, for the soak test.
+struct SoakRun {
+  SoakScript script;
+  uint32_t base_width, base_height;
+  std::vector<std::string> scenes = embedded_scene_names();
+  std::vector<std::string> sets;  // --set, over every scene loaded
+  uint32_t resizes = 0, minimises = 0, reloads = 0, returns = 0;
+  uint32_t skipped_frames = 0;      // frames drawn into no image (minimised)
+  uint32_t reported_minimised = 0;  // frames the window itself reported minimised
+  std::vector<uint64_t> resident;   // KiB at each cycle's sample
+  std::vector<uint64_t> device;     // device memory KiB in use at each cycle's sample
+
+  SoakRun(uint32_t seed, uint32_t w, uint32_t h, std::vector<std::string> overrides)
+      : script(seed, uint32_t(embedded_scene_names().size())),
+        base_width(w),
+        base_height(h),
+        sets(std::move(overrides)) {}
+
+  void apply(uint64_t frame, GLFWwindow* window, TestHooks& hooks, DemoState& state) {
+    const SoakEvent e = script.at(frame);
+    switch (e.kind) {
+      case SoakEvent::None:
+        break;
+      case SoakEvent::BackToBase:
+        glfwSetWindowSize(window, int(base_width), int(base_height));
+        *state.live = state.defaults;
+        ++returns;
+        break;
+      case SoakEvent::SampleMemory:
+        resident.push_back(resident_kib());
+        device.push_back(Allocator::process_bytes_in_use() / 1024);
+        break;
+      case SoakEvent::Resize:
+        glfwSetWindowSize(window, int(e.width), int(e.height));
+        ++resizes;
+        break;
+      case SoakEvent::Minimise:
+        if (hooks.restore_in < 0) {
+          hooks.minimize_at = int(frame);
+          ++minimises;
+        }
+        break;
+      case SoakEvent::LoadScene:
+        *state.live = resolve_scene(scenes[e.scene], sets);
+        ++reloads;
+        break;
+    }
+  }
+
+  void report(uint64_t frames, const Window& window, const DemoGraph& graph) const {
+    std::printf(
+        "soak: %llu frames, %u resizes, %u minimises, %u scene reloads, %u returns to base; "
+        "%u swapchains, %u graph builds, %u minimised frames, %u reported by the window\n",
+        static_cast<unsigned long long>(frames), resizes, minimises, reloads, returns,
+        window.generation(), graph.builds, skipped_frames, reported_minimised);
+    std::printf("soak: resident KiB at each cycle's sample:");
+    for (uint64_t kib : resident) std::printf(" %llu", static_cast<unsigned long long>(kib));
+    std::printf("\nsoak: device memory KiB at each cycle's sample:");
+    for (uint64_t kib : device) std::printf(" %llu", static_cast<unsigned long long>(kib));
+    std::printf("\n");
+    std::fflush(stdout);
+  }
 };
 
 // Mouse-look (right button), WASD/QE fly (Shift faster, Ctrl slower), O orbit, Alt + left drag
@@ -250,6 +328,7 @@ bool ensure_graph(Renderer& renderer, Window& window, UiLayer* ui, DemoState& st
   }
   g.key = key;
   g.generation = window.generation();
+  ++g.builds;
   if (ui) ui->sync_framebuffers();
   return true;
 }
@@ -291,6 +370,8 @@ DemoSetup check_options(const DemoOptions& options) {
   DemoSetup setup;
   setup.hooks.minimize_at = options.minimize_at;
   try {
+    if (options.soak >= 0 && options.frames == 0)
+      throw InputError("--soak runs a fixed number of frames: give --frames N");
     setup.scene = resolve_scene(options.scene, options.sets);
     if (!options.screenshot.empty()) check_output_path(options.screenshot);
     if (!options.resize_at.empty() &&
@@ -329,10 +410,19 @@ int run_demo(const DemoOptions& options) {
   InputState input;
   input.last_time = glfwGetTime();
   DemoGraph graph;
-  uint64_t frame = 0;
+  std::optional<SoakRun> soak;
+  if (options.soak >= 0)
+    soak.emplace(uint32_t(options.soak), options.width, options.height, options.sets);
+  uint64_t frame = 0, soak_frame = ~0ull;
   while (!window.should_close() && (options.frames == 0 || frame < options.frames)) {
     glfwPollEvents();
+    if (soak && soak_frame != frame) {  // once per frame, not per retry of a frame
+      soak_frame = frame;
+      soak->apply(frame, window.handle(), setup.hooks, state);
+      if (window.minimised()) ++soak->reported_minimised;
+    }
     if (apply_test_hooks(window.handle(), frame, setup.hooks)) {
+      if (soak) ++soak->skipped_frames;
       ++frame;  // count the minimised frame so the run still ends
       continue;
     }
@@ -355,6 +445,7 @@ int run_demo(const DemoOptions& options) {
     if (present_frame(renderer, window, ui.get(), capture, graph, state)) ++frame;
   }
   renderer.runner().reset();
+  if (soak) soak->report(frame, window, graph);
   return exit_status(context);
 }
 

@@ -196,6 +196,11 @@ int main(int argc, char** argv) {
       ->add_option("--minimize-at", demo.minimize_at,
                    "minimise the window at this frame and restore it 3 frames later (tests)")
       ->check(whole_number(0, 2147483647));
+  demo_cmd
+      ->add_option("--soak", demo.soak,
+                   "SEED: drive random resizes, minimises and scene reloads for --frames N, and "
+                   "print the counts and the resident memory (tests)")
+      ->check(whole_number(0, 4294967295));
   add_gpu_options(*demo_cmd, demo.gpu);
 
   BakeNoiseOptions bake;

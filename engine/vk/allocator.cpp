@@ -1,5 +1,6 @@
 #include "vk/allocator.h"
 
+#include <atomic>
 #include <cstdio>
 #include <stdexcept>
 
@@ -8,6 +9,14 @@
 #include "vk/fault_injection.h"
 
 namespace nimbus {
+
+namespace {
+std::atomic<VkDeviceSize> g_process_bytes{0};
+}  // namespace
+
+VkDeviceSize Allocator::process_bytes_in_use() {
+  return g_process_bytes.load();
+}
 
 Allocator::Allocator(const Context& context) : context_(context) {
   vkGetPhysicalDeviceMemoryProperties(context.physical_device(), &properties_);
@@ -77,6 +86,7 @@ Allocation Allocator::allocate(const VkMemoryRequirements& requirements, MemoryU
     NIMBUS_VK(vkMapMemory(context_.device(), out.memory, 0, VK_WHOLE_SIZE, 0, &out.mapped));
   context_.set_name(out.memory, VK_OBJECT_TYPE_DEVICE_MEMORY, what);
   in_use_ += out.size;
+  g_process_bytes += out.size;
   peak_ = std::max(peak_, in_use_);
   ++live_;
   return out;
@@ -86,6 +96,7 @@ void Allocator::free(Allocation& allocation) {
   if (!allocation) return;
   vkFreeMemory(context_.device(), allocation.memory, nullptr);  // unmaps implicitly
   in_use_ -= allocation.size;
+  g_process_bytes -= allocation.size;
   --live_;
   allocation = {};
 }

@@ -54,6 +54,8 @@ class Allocator {
   VkDeviceSize bytes_in_use() const { return in_use_; }
   VkDeviceSize peak_bytes() const { return peak_; }
   uint32_t live_allocations() const { return live_; }
+  // Device memory held by every allocator of the process (the soak checks it stays flat).
+  static VkDeviceSize process_bytes_in_use();
 
  private:
   uint32_t find_type(uint32_t type_bits, MemoryUse use, const std::string& what) const;
