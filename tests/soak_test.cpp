@@ -113,7 +113,7 @@ void soak_demo(const std::string& settings, uint32_t frames) {
                  skipped = count_of(summary, "minimised frames");
   EXPECT_EQ(count_of(summary, "frames,"), frames) << summary;
   EXPECT_GE(resizes, frames / 100) << summary;
-  EXPECT_GE(minimises, 1u) << summary;
+  EXPECT_GE(minimises, std::max<uint64_t>(1, frames / 400)) << "about 1 in 100 frames: " << summary;
   EXPECT_GE(reloads, 1u) << summary;
   EXPECT_EQ(skipped, 3 * minimises) << "each minimise draws nothing for 3 frames: " << summary;
   // A resize to the size the window has already makes no new swapchain, so allow a few.
@@ -128,9 +128,12 @@ void soak_demo(const std::string& settings, uint32_t frames) {
   ASSERT_EQ(device.size(), resident.size());
   for (uint64_t d : device) EXPECT_EQ(d, device[0]) << "device memory grew: " << r.output;
   const uint64_t max = *std::max_element(resident.begin(), resident.end());
-  std::printf("resident memory: first %llu KiB, last %llu KiB, max %llu KiB over %zu samples\n",
-              (unsigned long long)resident.front(), (unsigned long long)resident.back(),
-              (unsigned long long)max, resident.size());
+  std::printf(
+      "resident memory: first %llu KiB, after warm-up %llu KiB, last %llu KiB, max %llu "
+      "KiB over %zu samples\n",
+      (unsigned long long)resident.front(),
+      (unsigned long long)resident[resident.size() > 1 ? 1 : 0],
+      (unsigned long long)resident.back(), (unsigned long long)max, resident.size());
   if (resident.size() >= 3) {  // the first cycle is the warm-up
     const uint64_t warm = resident[1], last = resident.back();
     EXPECT_LE(last, warm + allowed_growth_kib(warm))

@@ -141,7 +141,8 @@ struct SoakRun {
         ++resizes;
         break;
       case SoakEvent::Minimise:
-        if (hooks.restore_in < 0) {
+        if (hooks.restore_in <= 0) {  // not minimised now: minimise again
+          hooks.restore_in = -1;
           hooks.minimize_at = int(frame);
           ++minimises;
         }
