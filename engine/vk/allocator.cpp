@@ -24,7 +24,9 @@ Allocator::Allocator(const Context& context) : context_(context) {
 
 Allocator::~Allocator() = default;
 
-std::string describe_bytes(VkDeviceSize bytes) {
+namespace {
+// "12.3 MiB", "4.0 KiB": sizes in messages.
+std::string size_text(VkDeviceSize bytes) {
   char text[32];
   if (bytes < 1024 * 1024)
     std::snprintf(text, sizeof text, "%.1f KiB", double(bytes) / 1024);
@@ -32,9 +34,10 @@ std::string describe_bytes(VkDeviceSize bytes) {
     std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024 * 1024));
   return text;
 }
+}  // namespace
 
 VulkanError allocation_error(VkResult result, const std::string& what, VkDeviceSize bytes) {
-  const std::string size = " (" + describe_bytes(bytes) + ")";
+  const std::string size = " (" + size_text(bytes) + ")";
   switch (result) {
     case VK_ERROR_OUT_OF_DEVICE_MEMORY:
       return VulkanError("out of device memory while allocating " + what + size +

@@ -19,9 +19,6 @@ namespace nimbus {
 
 class Context;
 
-// "12.3 MiB", "4.0 KiB": sizes in messages.
-std::string describe_bytes(VkDeviceSize bytes);
-
 // The error for a failed vkAllocateMemory: "out of device memory while allocating image 'hdr'
 // (3.5 MiB): try a smaller --width/--height".
 VulkanError allocation_error(VkResult result, const std::string& what, VkDeviceSize bytes);
