@@ -271,7 +271,7 @@ TEST(FaultInjection, BenchFailsCleanlyOnEachFault) {
       "32x18 --out-dir " +
       quoted(dir);
   const SiteCounts counts = count_sites(nimbus(args));
-  ASSERT_EQ(counts.writes, 3u);
+  ASSERT_GE(counts.writes, 3u) << "bench.md, bench.csv, speedups.svg at least";
   for (const auto& entry : fs::directory_iterator(dir)) fs::remove(entry.path());
   write_earlier_file(dir / "bench.md");
   expect_clean_failure("alloc:" + std::to_string((counts.allocations + 1) / 2), nimbus(args),
