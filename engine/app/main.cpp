@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "app/commands.h"
+#include "io/atomic_file.h"
 #include "io/image_writer.h"
 #include "io/scene.h"
 #include "renderer/frame_params.h"
@@ -269,6 +270,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "nimbus: %s\n", error.c_str());
     return k_exit_bad_input;
   }
+  install_signal_cleanup();  // SIGINT, SIGTERM: remove temporaries, exit 130 / 143
   try {
     if (render_cmd->parsed()) return run_render(render);
     if (bake_cmd->parsed()) return run_bake_noise(bake);
