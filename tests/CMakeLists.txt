@@ -81,6 +81,13 @@ nimbus_test(fault_injection_test GPU LAYERS io SOURCES fault_injection_test.cpp)
 add_dependencies(fault_injection_test nimbus)
 nimbus_test(soak_test GPU LAYERS io SOURCES soak_test.cpp)
 add_dependencies(soak_test nimbus)
+nimbus_test(frame_limits_test LAYERS renderer SOURCES frame_limits_test.cpp)
+nimbus_test(up_front_checks_test GPU LAYERS io SOURCES up_front_checks_test.cpp)
+add_dependencies(up_front_checks_test nimbus)
+nimbus_test(signal_test GPU LAYERS io SOURCES signal_test.cpp)
+add_dependencies(signal_test nimbus)
+nimbus_test(sequence_test GPU LAYERS io SOURCES sequence_test.cpp)
+add_dependencies(sequence_test nimbus)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

@@ -70,7 +70,7 @@ void check_overrides(const std::vector<std::string>& sets) {
                        "' is set by every benchmark configuration; it cannot be overridden");
   }
   try {
-    configured(k_views[0], configs()[0], sets);
+    check_scene_files(configured(k_views[0], configs()[0], sets));
   } catch (const SceneError& e) {
     throw InputError(e.what());
   }
@@ -160,8 +160,23 @@ int run_bench(const BenchOptions& options) {
   std::error_code ec;
   if (!std::filesystem::is_directory(options.out_dir, ec))
     throw InputError("output folder '" + options.out_dir + "' does not exist");
+  check_output_file((std::filesystem::path(options.out_dir) / "bench.md").string());
   Context context({.validation = options.gpu.validation, .device_name = options.gpu.device});
   Renderer renderer(context);
+  // Every cell's frame and every resolution's, before the first is measured.
+  for (const Config& config : configs())
+    for (const char* view : k_views)
+      check_frame_limits(renderer,
+                         {.frame = {.scene = configured(view, config, options.sets),
+                                    .width = options.width,
+                                    .height = options.height}},
+                         size_flags(options.width, options.height));
+  for (auto [w, h] : resolutions)
+    check_frame_limits(renderer,
+                       {.frame = {.scene = configured("bench-40", configs().back(), options.sets),
+                                  .width = w,
+                                  .height = h}},
+                       "--resolutions " + std::to_string(w) + "x" + std::to_string(h));
   Progress progress("measurement");
   const uint32_t total =
       static_cast<uint32_t>(configs().size() * 3 * options.rounds + resolutions.size() + 1);

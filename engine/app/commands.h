@@ -1,6 +1,7 @@
 // The subcommands of the `nimbus` executable. Exit codes: 0 success, 1 runtime failure (GPU,
-// driver, disk), 2 bad input (flags, scene, output path), 3 the validation layer reported
-// messages (the output is still written).
+// driver, disk), 2 bad input (flags, scene, output path, a size the device cannot render), 3 the
+// validation layer reported messages (the output is still written), 130 / 143 interrupted by
+// SIGINT / SIGTERM (temporaries removed; see io/atomic_file.h).
 #pragma once
 
 #include <cstdint>
@@ -12,7 +13,9 @@
 
 namespace nimbus {
 class Context;
-}
+class Renderer;
+struct RenderRequest;
+}  // namespace nimbus
 
 namespace nimbus {
 
@@ -106,8 +109,19 @@ int run_profile(const ProfileOptions& options);
 int run_bench(const BenchOptions& options);
 int run_compare(const CompareOptions& options);
 
-// A scene file, or the name of a shipped scene (empty: the default), then `--set` overrides.
+// A scene file, or the name of a shipped scene (empty: the default), then `--set` overrides;
+// the files the scene names are checked too (check_scene_files).
 Scene resolve_scene(const std::string& name, const std::vector<std::string>& overrides = {});
+// Throws InputError when a file the scene names (its weather image) is missing or unreadable.
+void check_scene_files(const Scene& scene);
+// Renderer::check_limits, its refusal an InputError starting with `what` (the flags that asked
+// for the size, "--width 16384 --height 16384").
+void check_frame_limits(Renderer& renderer, const RenderRequest& request, const std::string& what,
+                        uint64_t extra_host_bytes = 0);
+std::string size_flags(uint32_t width, uint32_t height);
+// Throws InputError unless `path` can be written: its folder exists and takes new files, and it
+// is not itself a folder (profile's --csv and --trace).
+void check_output_file(const std::string& path);
 // 0, or 3 (with a message) when the validation layer reported anything.
 int exit_status(const Context& context);
 int run_bake_noise(const BakeNoiseOptions& options);

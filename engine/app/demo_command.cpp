@@ -399,6 +399,17 @@ int run_demo(const DemoOptions& options) {
                    .device_name = options.gpu.device,
                    .instance_extensions = windows.instance_extensions(),
                    .swapchain = true});
+  {
+    // The window's first frame (and its screenshot readbacks: 4 + 8 bytes a pixel) must fit;
+    // checked before the window opens, with a renderer of its own, so that the one below is
+    // still made after the window and destroyed before it.
+    Renderer planner(context);
+    check_frame_limits(
+        planner,
+        {.frame = {.scene = setup.scene, .width = options.width, .height = options.height},
+         .output = FrameOutput::Hdr},
+        size_flags(options.width, options.height), uint64_t(options.width) * options.height * 4);
+  }
   Window window(context, options.width, options.height, "Nimbus", setup.mode);
   Renderer renderer(context);
   std::unique_ptr<UiLayer> ui;

@@ -15,22 +15,18 @@ int run_profile(const ProfileOptions& options) {
   try {
     scene = resolve_scene(options.scene, options.sets);
     for (const std::string& path : {options.csv, options.trace})
-      if (!path.empty()) {
-        std::filesystem::path parent = std::filesystem::path(path).parent_path();
-        std::error_code ec;
-        if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
-          throw InputError("output folder '" + parent.string() + "' does not exist");
-      }
+      if (!path.empty()) check_output_file(path);
   } catch (const SceneError& e) {
     throw InputError(e.what());
   }
   Context context({.validation = options.gpu.validation, .device_name = options.gpu.device});
   Renderer renderer(context);
+  const RenderRequest request{
+      .frame = {.scene = scene, .width = options.width, .height = options.height},
+      .frames = options.frames};
+  check_frame_limits(renderer, request, size_flags(options.width, options.height));
   Progress progress;
-  ProfileResult result =
-      renderer.profile({.frame = {.scene = scene, .width = options.width, .height = options.height},
-                        .frames = options.frames},
-                       options.warmup, std::ref(progress));
+  ProfileResult result = renderer.profile(request, options.warmup, std::ref(progress));
   const std::string settings =
       "scene " + (options.scene.empty() ? "cumulus" : options.scene) + ", " +
       std::to_string(options.width) + "x" + std::to_string(options.height) + ", temporal " +

@@ -4,9 +4,12 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/output_targets.h"
 #include "app/progress.h"
 #include "io/image_writer.h"
 #include "io/scene.h"
+#include "io/texture_files.h"
+#include "renderer/frame_limits.h"
 #include "renderer/frame_params.h"
 #include "renderer/renderer.h"
 #include "vk/context.h"
@@ -24,30 +27,49 @@ Scene resolve_scene(const std::string& name, const std::vector<std::string>& ove
   else
     scene = embedded_scene(name);
   apply_overrides(scene, overrides);
+  check_scene_files(scene);
   return scene;
 }
 
-namespace {
-
-// "frame_%04d.png": one file per frame. Only a single %d (with optional zero padding and
-// width) is allowed, so the name cannot read arbitrary printf arguments.
-bool is_sequence_pattern(const std::string& out) {
-  auto pos = out.find('%');
-  if (pos == std::string::npos) return false;
-  size_t i = pos + 1;
-  while (i < out.size() && std::isdigit(static_cast<unsigned char>(out[i]))) ++i;
-  if (i >= out.size() || out[i] != 'd' || out.find('%', i) != std::string::npos)
-    throw InputError("output '" + out + "' may hold one %d (e.g. frame_%04d.png), nothing else");
-  return true;
+void check_scene_files(const Scene& scene) {
+  // Decoded here once to check it (the renderer decodes it again when it builds the frame):
+  // a missing or unreadable weather image is bad input, refused before the device exists.
+  if (!scene.weather.image.empty()) {
+    try {
+      load_weather_image(scene.folder / scene.weather.image);
+    } catch (const IoError& e) {
+      throw InputError(e.what());
+    }
+  }
 }
 
-std::string frame_path(const std::string& pattern, uint32_t frame) {
-  char buf[4096];
-  std::snprintf(buf, sizeof buf, pattern.c_str(), frame);
-  return buf;
+void check_frame_limits(Renderer& renderer, const RenderRequest& request, const std::string& what,
+                        VkDeviceSize extra_host_bytes) {
+  try {
+    renderer.check_limits(request, extra_host_bytes);
+  } catch (const FrameLimitError& e) {
+    throw InputError(what + ": " + e.what());
+  }
 }
 
-}  // namespace
+void check_output_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) parent = ".";
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec))
+    throw InputError("output folder '" + parent.string() + "' does not exist");
+  if (fs::is_directory(path, ec)) throw InputError("output '" + path + "' is a folder");
+  try {
+    check_folder_writable(parent);
+  } catch (const IoError& e) {
+    throw InputError(e.what());
+  }
+}
+
+std::string size_flags(uint32_t width, uint32_t height) {
+  return "--width " + std::to_string(width) + " --height " + std::to_string(height);
+}
 
 int exit_status(const Context& context) {
   if (uint32_t n = context.validation_message_count()) {
@@ -57,30 +79,41 @@ int exit_status(const Context& context) {
   return k_exit_ok;
 }
 
+namespace {
+
+// What a sequence had written when frame `failed` could not be: for the runtime error.
+std::string written_so_far(const OutputTargets& targets, uint32_t failed) {
+  if (failed == 0) return "no frame was written";
+  return "frames 0 to " + std::to_string(failed - 1) + " were written (" + targets.paths.front() +
+         " to " + targets.paths[failed - 1] + ")";
+}
+
+}  // namespace
+
 int run_render(const RenderOptions& options) {
-  // Everything the user can get wrong is checked before the GPU is touched.
-  ImageFileFormat format;
+  // Everything the user can get wrong is checked before the device is created: every output
+  // file, the scene and the files it names, the noise folder.
+  OutputTargets targets;
   Scene scene;
+  NoiseFiles noise;
   uint32_t view = 0;
-  bool sequence = false;
   try {
-    sequence = is_sequence_pattern(options.out);
-    format = check_output_path(sequence ? frame_path(options.out, 0) : options.out);
+    targets = check_output_targets(options.out, options.frames);
     scene = resolve_scene(options.scene, options.sets);
+    if (!options.noise.empty()) noise = load_noise_files(options.noise);
     const auto& views = debug_view_names();
     view = static_cast<uint32_t>(std::find(views.begin(), views.end(), options.debug_view) -
                                  views.begin());
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     throw InputError(e.what());
   }
+  const ImageFileFormat format = targets.format;
 
   Context context({.validation = options.gpu.validation, .device_name = options.gpu.device});
   Renderer renderer(context);
-  try {
-    if (!options.noise.empty()) renderer.load_noise(options.noise);
-  } catch (const IoError& e) {
-    throw InputError(e.what());
-  }
+  if (!noise.volumes.empty()) renderer.use_noise(std::move(noise));
   RenderRequest request{
       .frame = {.scene = scene,
                 .width = options.width,
@@ -89,30 +122,28 @@ int run_render(const RenderOptions& options) {
       .frames = options.frames,
       .output = format == ImageFileFormat::Exr ? FrameOutput::Hdr : FrameOutput::Ldr,
       .aliasing = !options.no_aliasing};
+  check_frame_limits(renderer, request, size_flags(options.width, options.height));
   auto write = [&](const std::string& path, const RenderResult& r) {
     if (format == ImageFileFormat::Exr)
       write_exr(path, r.width, r.height, r.hdr);
     else
       write_png(path, r.width, r.height, r.ldr);
   };
-  if (sequence)
+  // A frame of a sequence that cannot be written is a runtime failure (exit 1, like a single
+  // file's): every target was checked, so the disk or the folder changed meanwhile.
+  if (targets.sequence)
     request.on_frame = [&](uint32_t f, const RenderResult& r) {
       try {
-        write(frame_path(options.out, f), r);
-      } catch (const IoError& e) {  // a disk failure, not bad input: exit 1 as for one file
-        throw std::runtime_error(e.what());
+        write(targets.paths[f], r);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(std::string(e.what()) + "; " + written_so_far(targets, f));
       }
     };
   Progress progress;
-  RenderResult result;
-  try {
-    result = renderer.render(request, std::ref(progress));
-  } catch (const IoError& e) {  // a weather image named by the scene
-    throw InputError(e.what());
-  }
+  RenderResult result = renderer.render(request, std::ref(progress));
   if (options.print_plan) std::printf("%s", result.plan.c_str());
 
-  if (!sequence) write(options.out, result);
+  if (!targets.sequence) write(options.out, result);
   std::fprintf(stderr, "wrote %s (%ux%u, %u frames, %s)\n", options.out.c_str(), result.width,
                result.height, options.frames, context.device_name().c_str());
   return exit_status(context);
@@ -122,6 +153,11 @@ int run_bake_noise(const BakeNoiseOptions& options) {
   std::error_code ec;
   if (!std::filesystem::is_directory(options.out, ec))
     throw InputError("output folder '" + options.out + "' does not exist");
+  try {
+    check_folder_writable(options.out);
+  } catch (const IoError& e) {
+    throw InputError(e.what());
+  }
   Context context({.validation = options.gpu.validation, .device_name = options.gpu.device});
   Renderer renderer(context);
   renderer.save_noise(options.out);

@@ -71,6 +71,7 @@ ImageFileFormat check_output_path(const fs::path& path) {
   if (!fs::is_directory(folder))
     throw IoError("output folder '" + parent.string() + "' does not exist");
   if (fs::is_directory(path, ec)) throw IoError("output '" + path.string() + "' is a folder");
+  check_folder_writable(parent);
   return *format;
 }
 

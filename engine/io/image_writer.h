@@ -19,8 +19,9 @@ enum class ImageFileFormat { Png, Exr };
 // By extension, case-insensitive: .png or .exr; nullopt otherwise.
 std::optional<ImageFileFormat> image_format_for(const std::filesystem::path& path);
 
-// Checks that `path` can be written as an image: known extension, existing parent folder.
-// Throws IoError naming the problem. Called before any rendering starts.
+// Checks that `path` can be written as an image: a file name with a known extension, in an
+// existing folder that a file can be created in, not itself a folder. Throws IoError naming the
+// problem. Called before any rendering starts.
 ImageFileFormat check_output_path(const std::filesystem::path& path);
 
 // Linear HDR as half-float RGBA (OpenEXR, ZIP compression). `rgba_half` holds 4 halves a pixel.

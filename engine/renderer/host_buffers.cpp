@@ -14,6 +14,7 @@ BufferHandle HostBuffers::add(RenderGraph& graph, const std::string& name, VkDev
                               VkBufferUsageFlags usage, MemoryUse use,
                               std::optional<Access> state) {
   BufferHandle h = graph.import_buffer(name, {size}, state);
+  if (!context_) return h;
   buffers_.emplace_back(h,
                         std::make_unique<Buffer>(*context_, *allocator_, size, usage, use, name));
   return h;
@@ -23,7 +24,7 @@ BufferHandle HostBuffers::upload(RenderGraph& graph, const std::string& name,
                                  std::span<const uint8_t> bytes) {
   BufferHandle h = add(graph, name, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        MemoryUse::HostUpload, Access::HostWrite);
-  std::memcpy(buffers_.back().second->mapped(), bytes.data(), bytes.size());
+  if (context_) std::memcpy(buffers_.back().second->mapped(), bytes.data(), bytes.size());
   return h;
 }
 

@@ -21,6 +21,9 @@ class GpuGraph;
 class HostBuffers {
  public:
   HostBuffers(const Context& context, Allocator& allocator);
+  // For planning (Renderer::check_limits): imports the buffers into the graph with their sizes
+  // but allocates nothing; such a set cannot be bound or read.
+  static HostBuffers planning_only() { return HostBuffers(); }
 
   // A buffer holding `bytes`, imported in the HostWrite state for a pass to copy from.
   BufferHandle upload(RenderGraph& graph, const std::string& name, std::span<const uint8_t> bytes);
@@ -33,10 +36,11 @@ class HostBuffers {
   void bind(GpuGraph& gpu) const;
 
  private:
+  HostBuffers() = default;
   BufferHandle add(RenderGraph& graph, const std::string& name, VkDeviceSize size,
                    VkBufferUsageFlags usage, MemoryUse use, std::optional<Access> state);
-  const Context* context_;
-  Allocator* allocator_;
+  const Context* context_ = nullptr;  // null: planning only
+  Allocator* allocator_ = nullptr;
   std::vector<std::pair<BufferHandle, std::unique_ptr<Buffer>>> buffers_;
 };
 

@@ -7,6 +7,7 @@
 #include "passes/readback_pass.h"
 #include "passes/texture_transfer_pass.h"
 #include "renderer/graph_memory.h"
+#include "renderer/frame_limits.h"
 #include "vk/context.h"
 
 namespace nimbus {
@@ -29,7 +30,11 @@ void Renderer::load_noise(const fs::path& dir) {
 }
 
 AssembledFrame Renderer::assemble(const FrameSettings& settings) {
-  AssembledFrame a{{}, {}, HostBuffers(context_, allocator_)};
+  return assemble(settings, HostBuffers(context_, allocator_));
+}
+
+AssembledFrame Renderer::assemble(const FrameSettings& settings, HostBuffers buffers) {
+  AssembledFrame a{{}, {}, std::move(buffers)};
   CloudTextureHandles textures =
       add_cloud_textures(a.graph, settings.scene, noise_files_, a.buffers);
   a.frame = build_frame_graph(a.graph, settings, textures);
@@ -50,17 +55,41 @@ ProfileResult Renderer::profile(const RenderRequest& request, uint32_t warmup,
   return result;
 }
 
+struct Renderer::RenderFrame {
+  AssembledFrame a;
+  BufferHandle image, counters;
+};
+
+Renderer::RenderFrame Renderer::assemble_render(const RenderRequest& request, HostBuffers buffers) {
+  const uint32_t w = request.frame.width, h = request.frame.height;
+  RenderFrame out{assemble(request.frame, std::move(buffers)), {}, {}};
+  AssembledFrame& a = out.a;
+  const bool hdr = request.output == FrameOutput::Hdr;
+  const VkDeviceSize bytes = VkDeviceSize(w) * h * (hdr ? 8 : 4);
+  out.image = a.buffers.readback(a.graph, "readback", bytes);
+  add_readback_pass(a.graph, hdr ? a.frame.hdr : a.frame.ldr, out.image);
+  out.counters = a.buffers.readback(a.graph, "counters readback", sizeof(gpu::CloudCounters));
+  add_buffer_readback_pass(a.graph, a.frame.counters, out.counters);
+  return out;
+}
+
+void Renderer::check_limits(const RenderRequest& request, VkDeviceSize extra_host_bytes) {
+  RenderFrame planned = assemble_render(request, HostBuffers::planning_only());
+  const RenderGraph& graph = planned.a.graph;
+  FrameNeeds needs = frame_needs(graph, request.aliasing, image_memory_bytes(context_, graph));
+  needs.host_bytes += extra_host_bytes;
+  if (auto violation = frame_limit_violation(needs, device_limits(context_)))
+    throw FrameLimitError(*violation);
+}
+
 RenderResult Renderer::execute(const RenderRequest& request, const ProgressFn& progress,
                                ProfileResult* profile, uint32_t warmup) {
   const uint32_t w = request.frame.width, h = request.frame.height;
-  AssembledFrame a = assemble(request.frame);
   const bool hdr = request.output == FrameOutput::Hdr;
   const VkDeviceSize bytes = VkDeviceSize(w) * h * (hdr ? 8 : 4);
-  BufferHandle image_h = a.buffers.readback(a.graph, "readback", bytes);
-  add_readback_pass(a.graph, hdr ? a.frame.hdr : a.frame.ldr, image_h);
-  BufferHandle counters_h =
-      a.buffers.readback(a.graph, "counters readback", sizeof(gpu::CloudCounters));
-  add_buffer_readback_pass(a.graph, a.frame.counters, counters_h);
+  RenderFrame planned = assemble_render(request, HostBuffers(context_, allocator_));
+  AssembledFrame& a = planned.a;
+  const BufferHandle image_h = planned.image, counters_h = planned.counters;
   runner_.build(std::move(a.graph), std::move(a.buffers),
                 {.aliasing = request.aliasing, .timing = profile != nullptr});
   if (profile) {

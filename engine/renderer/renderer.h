@@ -70,10 +70,19 @@ class Renderer {
   // Uses the noise volumes saved in `dir` (by save_noise) instead of baking them. Throws IoError
   // naming the file when one is missing, truncated or of the wrong size.
   void load_noise(const std::filesystem::path& dir);
+  // The same with volumes already loaded (load_noise_files), so a command can read and check
+  // them before it creates the device.
+  void use_noise(NoiseFiles files) { noise_files_ = std::move(files); }
   // Bakes the noise volumes if the store does not hold them and writes them to `dir`.
   void save_noise(const std::filesystem::path& dir);
 
   RenderResult render(const RenderRequest& request, const ProgressFn& progress = {});
+
+  // Throws FrameLimitError (renderer/frame_limits.h) naming the limit when the frames of
+  // `request` need more than the device can address or hold; `extra_host_bytes` are host
+  // buffers the caller adds (the demo's screenshot readback). No GPU work: the graph is
+  // assembled and planned without allocating anything.
+  void check_limits(const RenderRequest& request, VkDeviceSize extra_host_bytes = 0);
 
   // Renders `warmup` frames, then request.frames measured ones, timing every pass.
   ProfileResult profile(const RenderRequest& request, uint32_t warmup,
@@ -91,6 +100,10 @@ class Renderer {
  private:
   RenderResult execute(const RenderRequest& request, const ProgressFn& progress,
                        ProfileResult* profile, uint32_t warmup);
+  struct RenderFrame;
+  // The frames `render` and `profile` run: the frame's graph and its readbacks.
+  RenderFrame assemble_render(const RenderRequest& request, HostBuffers buffers);
+  AssembledFrame assemble(const FrameSettings& settings, HostBuffers buffers);
 
   const Context& context_;
   Allocator allocator_;

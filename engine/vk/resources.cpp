@@ -8,9 +8,7 @@
 
 namespace nimbus {
 
-Image::Image(const Context& context, const ImageDesc& desc, VkImageUsageFlags usage,
-             std::string name)
-    : context_(&context), desc_(desc), usage_(usage), name_(std::move(name)) {
+VkImageCreateInfo image_create_info(const ImageDesc& desc, VkImageUsageFlags usage) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = desc.is_3d() ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
   info.format = desc.format;
@@ -22,6 +20,23 @@ Image::Image(const Context& context, const ImageDesc& desc, VkImageUsageFlags us
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  return info;
+}
+
+VkMemoryRequirements image_memory_requirements(const Context& context, const ImageDesc& desc,
+                                               VkImageUsageFlags usage) {
+  const VkImageCreateInfo info = image_create_info(desc, usage);
+  const VkDeviceImageMemoryRequirements query{
+      .sType = VK_STRUCTURE_TYPE_DEVICE_IMAGE_MEMORY_REQUIREMENTS, .pCreateInfo = &info};
+  VkMemoryRequirements2 out{.sType = VK_STRUCTURE_TYPE_MEMORY_REQUIREMENTS_2};
+  vkGetDeviceImageMemoryRequirements(context.device(), &query, &out);
+  return out.memoryRequirements;
+}
+
+Image::Image(const Context& context, const ImageDesc& desc, VkImageUsageFlags usage,
+             std::string name)
+    : context_(&context), desc_(desc), usage_(usage), name_(std::move(name)) {
+  const VkImageCreateInfo info = image_create_info(desc, usage);
   NIMBUS_VK(vkCreateImage(context.device(), &info, nullptr, &image_));
   context.set_name(image_, VK_OBJECT_TYPE_IMAGE, name_);
 }

@@ -14,6 +14,13 @@ namespace nimbus {
 
 class Context;
 
+// What an Image of `desc` with `usage` is created with, and the memory it would need, asked of
+// the device without creating it (vkGetDeviceImageMemoryRequirements): drivers pad and align,
+// so this is what the frame limits check against, not the packed size.
+VkImageCreateInfo image_create_info(const ImageDesc& desc, VkImageUsageFlags usage);
+VkMemoryRequirements image_memory_requirements(const Context& context, const ImageDesc& desc,
+                                               VkImageUsageFlags usage);
+
 class Image {
  public:
   Image() = default;
