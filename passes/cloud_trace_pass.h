@@ -3,6 +3,8 @@
 // and calls it; docs/adding-a-pass.md walks through a new one.
 #pragma once
 
+#include <optional>
+
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 
@@ -22,10 +24,14 @@ inline void add_clear_counters_pass(RenderGraph& graph, BufferHandle counters) {
 
 // The cloud march at width x height, or (quarter_resolution) one pixel of every 2x2 block into
 // half-width, half-height images; adds its work to `counters` (see add_clear_counters_pass).
+// Given `light_volume` (optimise.light_volume, light_volume_pass.h) it reads the light cone from
+// it instead of sampling the cone per step.
 inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle frame_params,
                                               const CloudTextureHandles& textures,
-                                              BufferHandle counters, uint32_t width,
-                                              uint32_t height, bool quarter_resolution) {
+                                              BufferHandle counters,
+                                              std::optional<ImageHandle> light_volume,
+                                              uint32_t width, uint32_t height,
+                                              bool quarter_resolution) {
   const uint32_t scale = quarter_resolution ? 2 : 1;
   const uint32_t w = (width + scale - 1) / scale, h = (height + scale - 1) / scale;
   const ImageDesc desc{.width = w, .height = h, .format = VK_FORMAT_R16G16B16A16_SFLOAT};
@@ -35,8 +41,8 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
       graph.create_image("cloud depth" + suffix,
                          {.width = w, .height = h, .format = VK_FORMAT_R32_SFLOAT}),
       graph.create_image("cloud debug" + suffix, desc)};
-  graph.add_pass(quarter_resolution ? "cloud trace (quarter)" : "cloud trace")
-      .shader("clouds")
+  PassBuilder pass = graph.add_pass(quarter_resolution ? "cloud trace (quarter)" : "cloud trace");
+  pass.shader(light_volume ? "clouds_light_volume" : "clouds")
       .uniform_read(frame_params)
       .sampled_read(textures.base, SamplerKind::LinearRepeat)
       .sampled_read(textures.detail, SamplerKind::LinearRepeat)
@@ -45,10 +51,11 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
       .storage_write(out.clouds)
       .storage_write(out.debug)
       .storage_read_write(counters)
-      .storage_write(out.depth)
-      .execute([=](PassContext& ctx) {
-        ctx.dispatch(PassContext::groups(w, NIMBUS_TILE), PassContext::groups(h, NIMBUS_TILE));
-      });
+      .storage_write(out.depth);
+  if (light_volume) pass.sampled_read(*light_volume);  // LinearClamp: the box's faces extend out
+  pass.execute([=](PassContext& ctx) {
+    ctx.dispatch(PassContext::groups(w, NIMBUS_TILE), PassContext::groups(h, NIMBUS_TILE));
+  });
   return out;
 }
 

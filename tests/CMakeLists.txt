@@ -88,6 +88,7 @@ nimbus_test(signal_test GPU LAYERS io SOURCES signal_test.cpp)
 add_dependencies(signal_test nimbus)
 nimbus_test(sequence_test GPU LAYERS io SOURCES sequence_test.cpp)
 add_dependencies(sequence_test nimbus)
+nimbus_test(light_volume_test GPU LAYERS renderer SOURCES light_volume_test.cpp)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

@@ -110,7 +110,8 @@ TEST(SwitchTable, EachSwitchSetsExactlyItsOwnFlag) {
       is_scene_switch = is_scene_switch || (k.key == sw.key && k.type == SceneKeyType::Switch);
     EXPECT_TRUE(is_scene_switch) << sw.key << " is not a switch of the scene table";
   }
-  const Scene on = scene_defaults();  // every switch on by default
+  Scene on = scene_defaults();  // every switch but the light volume is on by default
+  for (const SceneSwitch& sw : scene_switches()) sw.field(on) = true;
   EXPECT_EQ(make_frame_params(on, 8, 8, 0, 0).flags, all);
   for (const SceneSwitch& sw : scene_switches()) {
     Scene off = on;
@@ -120,13 +121,15 @@ TEST(SwitchTable, EachSwitchSetsExactlyItsOwnFlag) {
   }
 }
 
+// The thesis's six in its order, then the light volume (not in the thesis).
 TEST(SwitchTable, TheThesisOptimisationsInItsOrder) {
   std::vector<std::string> bench;
   for (const SceneSwitch& sw : scene_switches())
     if (*sw.bench) bench.push_back(sw.bench);
-  EXPECT_EQ(bench, (std::vector<std::string>{"cheap sampling", "cheap lighting",
-                                             "temporal reprojection", "adaptive steps",
-                                             "early termination", "empty-space skipping"}));
+  EXPECT_EQ(bench,
+            (std::vector<std::string>{"cheap sampling", "cheap lighting", "temporal reprojection",
+                                      "adaptive steps", "early termination", "empty-space skipping",
+                                      "light volume"}));
 }
 
 TEST(DebugViews, NamesFollowTheShaderValues) {

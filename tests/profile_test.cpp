@@ -201,7 +201,7 @@ TEST(BenchCommand, WritesTheTablesAndTheChart) {
       0)
       << output;
   auto csv = lines(dir / "bench.csv");
-  ASSERT_EQ(csv.size(), 1u + 9 * 3);
+  ASSERT_EQ(csv.size(), 1u + 10 * 3);  // none, 7 switches alone, all but reprojection, all
   // The columns after light_samples are the fetch rate's (bench_test.cpp checks them).
   EXPECT_EQ(csv[0],
             "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,light_"

@@ -104,7 +104,7 @@ TEST(Render, TwoRunsAreBitIdentical) {
 // ---- optimisation switches ------------------------------------------------------------------
 
 Scene all_optimisations_off(Scene s) {
-  s.optimise = {false, false, false, false, false};
+  s.optimise = {false, false, false, false, false, false};
   return s;
 }
 
@@ -134,16 +134,17 @@ TEST_P(Optimisation, CostsLessAndKeepsThePicture) {
 
 INSTANTIATE_TEST_SUITE_P(
     EachSwitch, Optimisation,
-    ::testing::Values(Switch{"early_termination", &Scene::Optimise::early_termination,
-                             &gpu::CloudCounters::steps},
-                      Switch{"adaptive_steps", &Scene::Optimise::adaptive_steps,
-                             &gpu::CloudCounters::steps},
-                      Switch{"empty_space_skipping", &Scene::Optimise::empty_space_skipping,
-                             &gpu::CloudCounters::density_samples},
-                      Switch{"cheap_sampling", &Scene::Optimise::cheap_sampling,
-                             &gpu::CloudCounters::density_samples},
-                      Switch{"cheap_lighting", &Scene::Optimise::cheap_lighting,
-                             &gpu::CloudCounters::light_samples}),
+    ::testing::Values(
+        Switch{"early_termination", &Scene::Optimise::early_termination,
+               &gpu::CloudCounters::steps},
+        Switch{"adaptive_steps", &Scene::Optimise::adaptive_steps, &gpu::CloudCounters::steps},
+        Switch{"empty_space_skipping", &Scene::Optimise::empty_space_skipping,
+               &gpu::CloudCounters::density_samples},
+        Switch{"cheap_sampling", &Scene::Optimise::cheap_sampling,
+               &gpu::CloudCounters::density_samples},
+        Switch{"cheap_lighting", &Scene::Optimise::cheap_lighting,
+               &gpu::CloudCounters::light_samples},
+        Switch{"light_volume", &Scene::Optimise::light_volume, &gpu::CloudCounters::light_samples}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Render, AllOptimisationsTogetherKeepThePicture) {

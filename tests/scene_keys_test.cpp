@@ -87,6 +87,7 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
        [](Scene& s) -> Field { return &s.optimise.empty_space_skipping; }},
       {"optimise.cheap_sampling", [](Scene& s) -> Field { return &s.optimise.cheap_sampling; }},
       {"optimise.cheap_lighting", [](Scene& s) -> Field { return &s.optimise.cheap_lighting; }},
+      {"optimise.light_volume", [](Scene& s) -> Field { return &s.optimise.light_volume; }},
       {"temporal.enabled", [](Scene& s) -> Field { return &s.temporal.enabled; }},
       {"temporal.blend", [](Scene& s) -> Field { return &s.temporal.blend; }},
       {"temporal.clip_sigma", [](Scene& s) -> Field { return &s.temporal.clip_sigma; }},

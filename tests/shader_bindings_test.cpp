@@ -21,13 +21,14 @@ namespace {
 
 // The frame `nimbus render` builds on its first run: noise bake with mip chains, weather map,
 // then the frame passes.
-RenderGraph real_frame(bool temporal, uint32_t debug_view) {
+RenderGraph real_frame(bool temporal, uint32_t debug_view, bool light_volume = false) {
   RenderGraph graph;
   CloudTextureHandles textures;
   add_noise_bake_passes(graph, textures);
   textures.weather = add_weather_pass(graph, gpu::WeatherParams{.size = 512});
   FrameSettings settings{.scene = default_scene(), .width = 96, .height = 54};
   settings.scene.temporal.enabled = temporal;
+  settings.scene.optimise.light_volume = light_volume;
   settings.debug_view = debug_view;
   build_frame_graph(graph, settings, textures);
   return graph;
@@ -96,26 +97,28 @@ TEST(ShaderBindings, ReflectionParserHandlesMatricesArraysStructsSetsAndOtherTyp
 
 TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
   std::set<std::string> used;
-  for (bool temporal : {true, false})
-    for (uint32_t view = NIMBUS_VIEW_NONE; view <= NIMBUS_VIEW_LIGHT_DENSITY; ++view) {
-      SCOPED_TRACE((temporal ? "temporal, view " : "not temporal, view ") + std::to_string(view));
-      RenderGraph graph = real_frame(temporal, view);
-      size_t with_shader = 0;
-      for (const PassDecl& pass : graph.passes()) {
-        // A pass a shader sees resources of must name that shader, or nothing checks it.
-        if (pass.binding_count > 0) {
-          EXPECT_FALSE(pass.shader.empty()) << pass.name;
+  for (bool light_volume : {false, true})
+    for (bool temporal : {true, false})
+      for (uint32_t view = NIMBUS_VIEW_NONE; view <= NIMBUS_VIEW_LIGHT_DENSITY; ++view) {
+        SCOPED_TRACE((temporal ? "temporal, view " : "not temporal, view ") + std::to_string(view) +
+                     (light_volume ? ", light volume" : ""));
+        RenderGraph graph = real_frame(temporal, view, light_volume);
+        size_t with_shader = 0;
+        for (const PassDecl& pass : graph.passes()) {
+          // A pass a shader sees resources of must name that shader, or nothing checks it.
+          if (pass.binding_count > 0) {
+            EXPECT_FALSE(pass.shader.empty()) << pass.name;
+          }
+          if (pass.shader.empty()) continue;
+          ++with_shader;
+          used.insert(pass.shader);
         }
-        if (pass.shader.empty()) continue;
-        ++with_shader;
-        used.insert(pass.shader);
+        // Every pass with a shader was checked (which passes there are is pinned by the frame
+        // plan tests; here it only matters that none is skipped).
+        EXPECT_GT(with_shader, 0u);
+        EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
+        EXPECT_EQ(graph.find_pass(temporal ? "reprojection" : "accumulate") >= 0, true);
       }
-      // Every pass with a shader was checked (which passes there are is pinned by the frame
-      // plan tests; here it only matters that none is skipped).
-      EXPECT_GT(with_shader, 0u);
-      EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
-      EXPECT_EQ(graph.find_pass(temporal ? "reprojection" : "accumulate") >= 0, true);
-    }
   // The graph `nimbus bench` measures the device's fetch rate with: both probe variants over the
   // base noise.
   {

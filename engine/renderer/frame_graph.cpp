@@ -1,10 +1,13 @@
 #include "renderer/frame_graph.h"
 
+#include <optional>
+
 #include "passes/accumulate_pass.h"
 #include "passes/cloud_trace_pass.h"
 #include "passes/composite_pass.h"
 #include "passes/frame_params_pass.h"
 #include "passes/god_rays_pass.h"
+#include "passes/light_volume_pass.h"
 #include "passes/reprojection_pass.h"
 #include "passes/sky_pass.h"
 #include "passes/tonemap_pass.h"
@@ -29,8 +32,11 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   frame.counters = graph.create_buffer("cloud counters", {sizeof(gpu::CloudCounters)});
   add_clear_counters_pass(graph, frame.counters);
   ImageHandle sky = add_sky_pass(graph, params, textures, w, h);
+  std::optional<ImageHandle> light;
+  if (scene.optimise.light_volume)
+    light = add_light_volume_pass(graph, params, textures, frame.counters, light_volume_size(w, h));
   CloudTraceOutputs trace =
-      add_cloud_trace_pass(graph, params, textures, frame.counters, w, h, temporal);
+      add_cloud_trace_pass(graph, params, textures, frame.counters, light, w, h, temporal);
   ImageHandle clouds = temporal ? add_reprojection_pass(graph, params, trace, w, h) : trace.clouds;
   ImageHandle rays = add_god_rays_pass(graph, params, clouds);
   // The god rays carry the sun's light; with the sun behind the camera the pass writes zeros.

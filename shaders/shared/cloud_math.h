@@ -141,6 +141,49 @@ NIMBUS_FN float powder(float tau, float strength) {
 // strength is a scene parameter (light.multiple_scattering, 0 turns it off).
 NIMBUS_FN float multiple_scattering(float tau) { return exp(-0.25f * tau) / (4.0f * k_pi); }
 
+// ---- light volume: the light cone baked over the cloud layer around the camera ------------
+// A camera-centred box: x and z span +-radius around the camera, each axis warped as
+// log(1 + |d| / k_light_volume_warp_m), so texels grow with distance like the pixels that see
+// them (about 2 * warp * log(1 + radius / warp) / size at the camera, growing in proportion to
+// warp + distance); y is the relative height in the shell. Texel centres sit on the warped
+// grid's nodes, edge to edge, so texel 0 is the box's near face and texel size-1 its far one.
+
+NIMBUS_CONST float k_light_volume_warp_m = 2000.0f;
+
+// Warped coordinate in [-1, 1] of a horizontal offset `d` (m) from the camera.
+NIMBUS_FN float light_volume_warp(float d, float radius) {
+  float w = log(1.0f + abs(d) / k_light_volume_warp_m) /
+            log(1.0f + radius / k_light_volume_warp_m);
+  return d < 0.0f ? -w : w;
+}
+
+// Its inverse: the offset (m) at warped coordinate `w` in [-1, 1].
+NIMBUS_FN float light_volume_unwarp(float w, float radius) {
+  float d = k_light_volume_warp_m * (exp(abs(w) * log(1.0f + radius / k_light_volume_warp_m)) - 1.0f);
+  return w < 0.0f ? -d : d;
+}
+
+// Texture coordinate in [0.5 / size, 1 - 0.5 / size] of a grid coordinate `g` in [0, 1].
+NIMBUS_FN float light_volume_texcoord(float g, float size) {
+  return (saturate(g) * (size - 1.0f) + 0.5f) / size;
+}
+
+// Texture coordinates of a point at horizontal offset `offset` (m) from the camera and relative
+// shell height `h` in a volume of `size` texels (x, y = height, z).
+NIMBUS_FN vec3 light_volume_uvw(vec2 offset, float h, float radius, vec3 size) {
+  return vec3(light_volume_texcoord(light_volume_warp(offset.x, radius) * 0.5f + 0.5f, size.x),
+              light_volume_texcoord(h, size.y),
+              light_volume_texcoord(light_volume_warp(offset.y, radius) * 0.5f + 0.5f, size.z));
+}
+
+// The world y of the point at horizontal world position `xz` and height `height` above the
+// curved ground (the earth's centre at (0, -R, 0)), without squaring the earth's radius.
+NIMBUS_FN float world_y_at_height(vec2 xz, float height) {
+  float r = k_earth_radius_m + height;
+  float q = dot(xz, xz) / (r * r);
+  return height - dot(xz, xz) / (r * (1.0f + sqrt(max(1.0f - q, 0.0f))));
+}
+
 // ---- sky: simplified Hoffman-Preetham in-scattering [5.7] ----------------------------------
 
 // Scattering coefficients at sea level, per metre: Rayleigh for 680/550/440 nm, Mie (turbidity

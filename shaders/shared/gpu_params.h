@@ -36,8 +36,10 @@
 // Switches the shaders read from FrameParams.flags, one row each:
 //   X(NAME, group, key, bit, "benchmark row")
 // NIMBUS_OPT_NAME is the flag; the scene switch `group.key` sets it. A row with a benchmark name
-// is one of the thesis's optimisations: `nimbus bench` measures each alone, in this order, then
-// all but temporal reprojection, then all.   [7.1-7.4, 8.2]
+// is one of the optimisations: `nimbus bench` measures each alone, in this order, then all but
+// temporal reprojection, then all. The first six are the thesis's [7.1-7.4, 8.2]; the light
+// volume (the light cone baked once per frame, light_volume.comp) is Nimbus's own. It also picks
+// the trace's shader (clouds_light_volume), so the graph is built from it.
 // clang-format off
 #define NIMBUS_SWITCHES(X) \
   X(CHEAP_SAMPLING, optimise, cheap_sampling, 8u, "cheap sampling") \
@@ -46,6 +48,7 @@
   X(ADAPTIVE_STEPS, optimise, adaptive_steps, 2u, "adaptive steps") \
   X(EARLY_TERMINATION, optimise, early_termination, 1u, "early termination") \
   X(EMPTY_SPACE_SKIPPING, optimise, empty_space_skipping, 4u, "empty-space skipping") \
+  X(LIGHT_VOLUME, optimise, light_volume, 256u, "light volume") \
   X(JITTER, march, jitter, 32u, "") \
   X(GOD_RAYS, god_rays, enabled, 128u, "")
 

@@ -17,6 +17,7 @@ using glm::clamp;
 using glm::dot;
 using glm::exp;
 using glm::length;
+using glm::log;
 using glm::max;
 using glm::min;
 using glm::mix;

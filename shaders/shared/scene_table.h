@@ -104,7 +104,8 @@
   X(optimise, adaptive_steps, Switch, "adaptive steps", "on/off", 0, 1, true, "step count by ray length (min to max steps)") \
   X(optimise, empty_space_skipping, Switch, "empty-space skipping", "on/off", 0, 1, true, "double the step in empty space, step back on a hit") \
   X(optimise, cheap_sampling, Switch, "cheap sampling", "on/off", 0, 1, true, "skip the detail noise where the base is empty") \
-  X(optimise, cheap_lighting, Switch, "cheap lighting", "on/off", 0, 1, true, "march toward the sun only inside cloud")
+  X(optimise, cheap_lighting, Switch, "cheap lighting", "on/off", 0, 1, true, "march toward the sun only inside cloud") \
+  X(optimise, light_volume, Switch, "light volume", "on/off", 0, 1, false, "read most of the light cone from a volume baked once per frame around the camera (faster, softer light)")
 
 #define NIMBUS_SCENE_KEYS_temporal(X) \
   X(temporal, enabled, Switch, "enabled", "on/off", 0, 1, true, "trace a quarter of the pixels per frame and reproject the rest") \

@@ -1,0 +1,89 @@
+// The cloud density field and the light cone toward the sun, shared by the cloud trace
+// (clouds.comp) and the light volume that bakes the cone (light_volume.comp). Needs `f`
+// (FrameParams) and the samplers base_noise, detail_noise, noise_2d and weather_map in scope.
+// Counts its work in n_density, n_cheap and n_light.   [5.2-5.6, 6.5-6.6, 7.3]
+#ifndef NIMBUS_CLOUD_DENSITY_GLSL
+#define NIMBUS_CLOUD_DENSITY_GLSL
+#include "shared/cloud_math.h"
+
+bool enabled(uint flag) { return (f.flags & flag) != 0u; }
+
+// Work done by this invocation, added to the counters once at the end.
+uint n_steps = 0u, n_density = 0u, n_cheap = 0u, n_light = 0u;
+
+struct Point {
+  vec3 p;        // noise-space position (m): x, height above ground, z, moved by the wind
+  float h;       // relative height in the shell, [0, 1]
+  vec3 weather;  // coverage, precipitation, type
+};
+
+// Height above the (curved) ground of a world point.
+float height_of(vec3 world) {
+  return length(world + vec3(0.0, k_earth_radius_m, 0.0)) - k_earth_radius_m;
+}
+
+Point locate(vec3 world) {
+  Point s;
+  float height = height_of(world);
+  s.h = saturate((height - f.clouds.bottom_m) / (f.clouds.top_m - f.clouds.bottom_m));
+  // Wind moves the clouds; their tops lean further downwind (skew); a slow updraft.   [6.5]
+  vec2 xz = world.xz - f.wind.offset_m - f.wind.direction * f.wind.skew_m * s.h;
+  s.p = vec3(xz.x, height - f.wind.rise_m, xz.y);
+  s.weather = textureLod(weather_map, xz * f.weather.frequency, 0.0).rgb;
+  return s;
+}
+
+float base_at(Point s, float lod) {
+  vec4 noise = textureLod(base_noise, s.p * f.noise.base_frequency, lod);
+  float coverage = saturate(s.weather.r * f.clouds.coverage);
+  return base_density(noise, s.h, s.weather.b, coverage);
+}
+
+// Full density: base shape eroded by curl-distorted detail noise. With cheap sampling, the
+// detail fetch is skipped where the base is empty (it cannot add density there).   [7.3]
+float density_from_base(Point s, float base, float lod) {
+  if (base <= 0.0 && enabled(NIMBUS_OPT_CHEAP_SAMPLING)) {
+    ++n_cheap;
+    return 0.0;
+  }
+  ++n_density;
+  vec2 curl = textureLod(noise_2d, s.p.xz * f.noise.curl_frequency, 0.0).rg * 2.0 - 1.0;
+  vec3 q = s.p + vec3(curl.x, 0.0, curl.y) * f.noise.curl_strength_m * (1.0 - s.h);
+  vec3 detail = textureLod(detail_noise, q * f.noise.detail_frequency, lod).rgb;
+  return eroded_density(base, detail, s.h, f.clouds.erosion) * f.clouds.density;
+}
+
+float density_at(Point s, float lod) { return density_from_base(s, base_at(s, lod), lod); }
+
+// Fixed kernel of offsets for the light cone (unit-ish vectors, index-scaled).   [6.6]
+const vec3 k_cone[6] = vec3[6](vec3(0.38, -0.62, 0.15), vec3(-0.70, 0.22, 0.45),
+                               vec3(0.10, 0.55, -0.80), vec3(0.55, 0.35, 0.60),
+                               vec3(-0.25, -0.75, -0.40), vec3(-0.60, 0.10, -0.55));
+
+// One sample of the light cone: density * length (m) of cone sample i (0-5 along the cone, 6 the
+// long-distance one), each from a coarser mip.
+float cone_sample(vec3 world, int i) {
+  vec3 sun = f.sun.direction;
+  float step_len = f.light.cone_length_m / 6.0;
+  ++n_light;
+  if (i == 6) return density_at(locate(world + sun * f.light.cone_length_m * 3.0), 3.0) *
+                     f.light.cone_length_m * 2.0;
+  vec3 q = world + sun * (float(i) + 0.5) * step_len + k_cone[i] * step_len * float(i) * 0.5;
+  return density_at(locate(q), float(i) * 0.5) * step_len;
+}
+
+// Density toward the sun, summed along a cone of 6 samples at growing distance and spread, each
+// from a coarser mip, plus one long-distance sample; returns sum(density * step) in metres.
+// Samples first..6 of it (the whole cone from 0).
+float light_density_from(vec3 world, int first) {
+  float sum = 0.0;
+  for (int i = first; i < 7; ++i) sum += cone_sample(world, i);
+  return sum;
+}
+float light_density(vec3 world) { return light_density_from(world, 0); }
+
+// With the light volume the trace samples the cone's first k_cone_near samples itself (the light
+// changes fastest there, within ~200 m of a sunlit face) and reads the rest from the volume.
+const int k_cone_near = 2;
+
+#endif

@@ -1,0 +1,157 @@
+// The cloud trace's shader body, compiled twice: clouds.comp (the light cone per step) and
+// clouds_light_volume.comp (NIMBUS_LIGHT_VOLUME: the cone read from the light volume).
+#ifndef NIMBUS_CLOUD_TRACE_GLSL
+#define NIMBUS_CLOUD_TRACE_GLSL
+#include "shared/gpu_params.h"
+
+layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
+layout(set = 0, binding = 0) uniform Frame { FrameParams f; };
+layout(set = 0, binding = 1) uniform sampler3D base_noise;
+layout(set = 0, binding = 2) uniform sampler3D detail_noise;
+layout(set = 0, binding = 3) uniform sampler2D noise_2d;
+layout(set = 0, binding = 4) uniform sampler2D weather_map;
+layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D cloud_out;
+layout(set = 0, binding = 6, rgba16f) uniform writeonly image2D debug_out;
+layout(set = 0, binding = 7) buffer Counters { CloudCounters counters; };
+layout(set = 0, binding = 8, r32f) uniform writeonly image2D depth_out;
+#ifdef NIMBUS_LIGHT_VOLUME
+layout(set = 0, binding = 9) uniform sampler3D light_volume;  // light_volume.comp
+#endif
+
+#include "shared/sky.glsl"
+
+#include "shared/cloud_density.glsl"
+
+// Optical depth toward the sun (sum(density * length), metres) at a point of the march: the
+// light cone, or with the light volume one trilinear fetch of the cone baked around the camera.
+// Two shaders, not a run-time branch: lavapipe executes both sides of every branch its lanes
+// disagree on, and of many they agree on, so the cone's 7 samples would cost every step anyway.
+float light_depth(vec3 world, float h) {
+#ifdef NIMBUS_LIGHT_VOLUME
+  ++n_light;
+  vec3 uvw = light_volume_uvw(world.xz - f.camera.position.xz, h, f.march.max_distance_m,
+                              vec3(textureSize(light_volume, 0)));
+  float near = 0.0;
+  for (int i = 0; i < k_cone_near; ++i) near += cone_sample(world, i);
+  return near + textureLod(light_volume, uvw, 0.0).r;
+#else
+  return light_density(world);
+#endif
+}
+
+void main() {
+  uvec2 cell = gl_GlobalInvocationID.xy;
+  uvec2 trace_size =
+      (uvec2(f.width, f.height) + f.temporal.trace_scale - 1u) / f.temporal.trace_scale;
+  if (cell.x >= trace_size.x || cell.y >= trace_size.y) return;
+  uvec2 pixel = min(cell * f.temporal.trace_scale +
+                        uvec2(f.temporal.trace_offset_x, f.temporal.trace_offset_y),
+                    uvec2(f.width, f.height) - 1u);
+  vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(f.width, f.height));
+  vec3 origin = f.camera.position;
+  vec2 span = shell_interval(f.camera.altitude_m, dir.y, f.clouds.bottom_m, f.clouds.top_m);
+  span.y = min(span.y, span.x + f.march.max_distance_m);
+
+  vec3 color = vec3(0.0);
+  float transmittance = 1.0;
+  float depth_weight = 0.0, depth_sum = 0.0, debug_density = 0.0, debug_light = 0.0;
+  if (span.y > span.x) {
+    float length_m = span.y - span.x;
+    // Adaptive steps: horizon rays are longest and get the most steps.   [7.2]
+    float steps = enabled(NIMBUS_OPT_ADAPTIVE_STEPS)
+                      ? mix(f.march.min_steps, f.march.max_steps,
+                            saturate(length_m / f.march.horizon_length_m))
+                      : f.march.max_steps;
+    float dt = length_m / steps;
+    // Start inside the first step: per-pixel dither plus the frame's Halton jitter.   [8.3]
+    float dither = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
+    float offset = fract(dither + (enabled(NIMBUS_OPT_JITTER) ? f.march.jitter : 0.0));
+    float t = span.x + offset * dt;
+
+    float cos_theta = dot(dir, f.sun.direction);
+    float phase = cloud_phase(cos_theta, f.light.eccentricity, f.light.silver_intensity,
+                              f.light.silver_spread);
+    float sigma = f.clouds.extinction_per_m;
+    bool in_cloud = !enabled(NIMBUS_OPT_EMPTY_SPACE_SKIPPING);
+    int empty_run = 0;
+    int guard = int(steps) * 2 + 8;
+
+    while (t < span.y && guard-- > 0) {
+      ++n_steps;
+      vec3 world = origin + dir * t;
+      Point s = locate(world);
+      // One base fetch serves both the cheap sample and the full one (same point, same mip).
+      float base = base_at(s, 0.0);
+      if (!in_cloud) {
+        // Empty-space skipping: cheap samples at double the step until one finds cloud, then
+        // step back one step and sample fully from there.   [7.4]
+        ++n_cheap;
+        if (base <= 0.0) {
+          t += 2.0 * dt;
+          continue;
+        }
+        in_cloud = true;
+        empty_run = 0;
+        t = max(t - dt, span.x);
+        continue;
+      }
+      float density = density_from_base(s, base, 0.0);
+      bool light_here = density > 0.0 || !enabled(NIMBUS_OPT_CHEAP_LIGHTING);
+      float tau_light = 0.0;
+      if (light_here)
+        tau_light =
+            light_depth(world, s.h) * sigma * (1.0 + s.weather.g * f.light.precipitation_absorption);
+      if (density > 0.0) {
+        empty_run = 0;
+        float sigma_t = sigma * density;
+        // Precipitation absorbs more: rain clouds are darker.   [5.6]
+        float absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
+        float energy =
+            light_attenuation(tau_light, cos_theta) * powder(tau_light, f.light.powder) * phase;
+        // Light scattered many times inside the cloud comes out nearly isotropically; without it a
+        // cloud lit from behind the viewer would only see HG's weak back lobe.
+        energy += f.light.multiple_scattering * multiple_scattering(tau_light);
+        // Bases get less in-scattered light than tops (Schneider 2017's height term).
+        float vertical = pow(saturate(remap(s.h, 0.07, 0.24, 0.25, 1.0)), 0.8);
+        vec3 ambient = mix(f.sky.ambient_bottom, f.sky.ambient_top, s.h) * f.light.ambient;
+        vec3 radiance = (f.sun.radiance * energy * vertical + ambient) / absorb;
+        float step_transmittance = exp(-sigma_t * dt);
+        color += transmittance * radiance * (1.0 - step_transmittance);
+        depth_sum += transmittance * (1.0 - step_transmittance) * t;
+        depth_weight += transmittance * (1.0 - step_transmittance);
+        transmittance *= step_transmittance;
+        debug_density += density * dt;
+        debug_light = max(debug_light, tau_light);
+        if (transmittance < 0.01 && enabled(NIMBUS_OPT_EARLY_TERMINATION)) break;
+      } else if (enabled(NIMBUS_OPT_EMPTY_SPACE_SKIPPING) && ++empty_run >= 4) {
+        in_cloud = false;
+      }
+      t += dt;
+    }
+  }
+
+  // Aerial perspective: distant clouds fade into the sky behind them.
+  float alpha = 1.0 - transmittance;
+  float distance_m = 0.0;
+  if (depth_weight > 0.0) {
+    distance_m = depth_sum / depth_weight;
+    float haze = 1.0 - exp(-distance_m / f.march.haze_m);
+    color = mix(color, sky_without_sun(dir) * alpha, haze);
+  }
+  imageStore(cloud_out, ivec2(cell), vec4(color, alpha));
+  imageStore(depth_out, ivec2(cell), vec4(distance_m));
+  imageStore(debug_out, ivec2(cell),
+             vec4(debug_density * 1e-3, transmittance, float(n_steps), debug_light));
+  // One atomic per subgroup and counter, not per invocation.
+  uint rays = subgroupAdd(span.y > span.x ? 1u : 0u), steps = subgroupAdd(n_steps),
+       density = subgroupAdd(n_density), cheap = subgroupAdd(n_cheap),
+       light = subgroupAdd(n_light);
+  if (subgroupElect()) {
+    atomicAdd(counters.rays, rays);
+    atomicAdd(counters.steps, steps);
+    atomicAdd(counters.density_samples, density);
+    atomicAdd(counters.cheap_samples, cheap);
+    atomicAdd(counters.light_samples, light);
+  }
+}
+#endif
