@@ -83,7 +83,7 @@ TEST(BenchFetchRate, ProbeIsPlausibleAndEveryFractionFollowsFromItsCounters) {
   EXPECT_NE(run.output.find("## Fetch rate"), std::string::npos) << "stdout has the section";
 
   auto rows = read_csv(dir / "bench.csv");
-  ASSERT_EQ(rows.size(), 9u * 3);
+  ASSERT_EQ(rows.size(), 10u * 3);  // none, 7 switches alone, all but reprojection, all
   const double probe = num(rows[0], "probe_3d_per_s");
   // A CPU driver does millions of trilinear fetches a second, a GPU up to about 1e12.
   for (const char* variant :
