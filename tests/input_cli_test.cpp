@@ -14,19 +14,14 @@
 
 #include "io/image_writer.h"
 #include "run_command.h"
+#include "test_folder.h"
 #include "vk/context.h"
 
 namespace {
 namespace fs = std::filesystem;
 
 fs::path out_dir() {
-  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string(test->test_suite_name()) + "." + test->name();
-  std::replace(name.begin(), name.end(), '/', '_');
-  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "input_cli" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return fresh_test_folder("input_cli");
 }
 
 std::string bytes_of(const fs::path& path) {

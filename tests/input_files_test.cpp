@@ -25,19 +25,14 @@
 #include "io/image_writer.h"
 #include "io/scene.h"
 #include "io/texture_files.h"
+#include "test_folder.h"
 
 namespace nimbus {
 namespace {
 namespace fs = std::filesystem;
 
-// The running test's own folder, emptied (ctest runs tests as parallel processes).
 fs::path scratch() {
-  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "input_files" /
-                 (std::string(test->test_suite_name()) + "." + test->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return fresh_test_folder("input_files");
 }
 
 std::string bytes_of(const fs::path& path) {

@@ -14,16 +14,13 @@
 
 #include "io/atomic_file.h"
 #include "spawn_command.h"
+#include "test_folder.h"
 
 namespace {
 namespace fs = std::filesystem;
 
 fs::path out_dir() {
-  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string(test->test_suite_name()) + "." + test->name();
-  std::replace(name.begin(), name.end(), '/', '_');
-  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "signal" / name;
-  fs::remove_all(dir);
+  fs::path dir = fresh_test_folder("signal");
   fs::create_directories(dir / "out");
   return dir;
 }

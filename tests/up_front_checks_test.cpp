@@ -10,18 +10,13 @@
 #include <fstream>
 
 #include "run_command.h"
+#include "test_folder.h"
 
 namespace {
 namespace fs = std::filesystem;
 
 fs::path out_dir() {
-  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string(test->test_suite_name()) + "." + test->name();
-  std::replace(name.begin(), name.end(), '/', '_');
-  fs::path dir = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "up_front" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return fresh_test_folder("up_front");
 }
 
 size_t line_count(const std::string& s) {
