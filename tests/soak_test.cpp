@@ -184,9 +184,12 @@ void soak_render(const std::string& name, const std::string& settings, uint32_t 
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output.str();
   expect_no_reports(output.str());
   ASSERT_GE(samples.size(), 10u) << "the run was too short to sample";
-  // Warm once the noise is baked and the first frames ran: a quarter of the way in. The last
+  // Warm once the noise is baked and the first frames ran: the lowest sample of the run's second
+  // quarter (the bake's peak can reach into it; with a leak the lowest is its start). The last
   // tenth is the tear-down, which frees what the driver held, so "last" is at nine tenths.
-  const uint64_t warm = samples[samples.size() / 4], last = samples[samples.size() * 9 / 10];
+  const uint64_t warm =
+      *std::min_element(samples.begin() + samples.size() / 4, samples.begin() + samples.size() / 2);
+  const uint64_t last = samples[samples.size() * 9 / 10];
   const uint64_t max = *std::max_element(samples.begin(), samples.end());
   std::printf(
       "render --frames %u: %.0f s, resident memory first %llu KiB, after warm-up %llu "
@@ -197,8 +200,18 @@ void soak_render(const std::string& name, const std::string& settings, uint32_t 
       << "resident memory grew from " << warm << " KiB after warm-up to " << last << " KiB";
 }
 
+// The short run's length. In the sanitizer build, ASan's allocator and the validation layer settle
+// over the first ~150 frames (resident memory rose 397 -> 498 MiB there, then stayed within 2%,
+// 502 -> 510 MiB, over 2000 frames), so its run is longer: the warm sample, a quarter of the way
+// in, then falls after the rise.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr uint32_t k_short_render_frames = 800;
+#else
+constexpr uint32_t k_short_render_frames = 150;
+#endif
+
 TEST(Soak, LongRenderKeepsResidentMemoryFlat) {
-  soak_render("render", k_temporal, soak_frames(150));
+  soak_render("render", k_temporal, soak_frames(k_short_render_frames));
 }
 
 TEST(Soak, DISABLED_LongRenderWithTheTemporalPipeline) {
