@@ -135,7 +135,12 @@ void soak_demo(const std::string& settings, uint32_t frames) {
       (unsigned long long)resident[resident.size() > 1 ? 1 : 0],
       (unsigned long long)resident.back(), (unsigned long long)max, resident.size());
   if (resident.size() >= 3) {  // the first cycle is the warm-up
-    const uint64_t warm = resident[1], last = resident.back();
+    // The end is the lowest of the last three samples: the resident set swings by tens of MiB
+    // between cycles in the sanitizer build (2000 frames: 426 MiB after warm-up, 487 at most, 463
+    // last), while a leak raises all three.
+    const uint64_t warm = resident[1];
+    const uint64_t last = *std::min_element(
+        resident.end() - std::min<size_t>(3, resident.size() - 1), resident.end());
     EXPECT_LE(last, warm + allowed_growth_kib(warm))
         << "resident memory grew from " << warm << " KiB after warm-up to " << last << " KiB";
   }
