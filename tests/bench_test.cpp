@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "csv_file.h"
 #include "run_command.h"
 #include "timing/bench_report.h"
 #include "timing/fetch_counts.h"
@@ -18,28 +19,6 @@
 namespace nimbus {
 namespace {
 namespace fs = std::filesystem;
-
-std::vector<std::string> lines(const fs::path& path) {
-  std::ifstream in(path);
-  std::vector<std::string> out;
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-// Cells of one CSV line; quotes (around names with commas) are dropped.
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"')
-      quoted = !quoted;
-    else if (c == ',' && !quoted)
-      cells.emplace_back();
-    else
-      cells.back() += c;
-  }
-  return cells;
-}
 
 // Rows of a CSV file as column name -> cell.
 std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "csv_file.h"
 #include "gpu_test_support.h"
 #include "renderer/renderer.h"
 #include "run_command.h"
@@ -94,28 +95,6 @@ int run(const std::string& args, std::string* output = nullptr) {
   CommandResult r = run_nimbus(args);
   if (output) *output = r.output;
   return r.exit_code;
-}
-
-std::vector<std::string> lines(const fs::path& path) {
-  std::ifstream in(path);
-  std::vector<std::string> out;
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-// Cells of one CSV line; quotes (around names with commas) are dropped.
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"')
-      quoted = !quoted;
-    else if (c == ',' && !quoted)
-      cells.emplace_back();
-    else
-      cells.back() += c;
-  }
-  return cells;
 }
 
 size_t columns(const std::string& csv_line) {
