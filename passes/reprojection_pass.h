@@ -18,7 +18,7 @@ inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_
       {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   graph.add_pass("reprojection")
       .shader("reproject")
-      .uniform_read(frame_params)
+      .storage_read(frame_params)
       .sampled_read(trace.clouds)
       .sampled_read(trace.depth)
       .history_read(history)

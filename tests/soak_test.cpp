@@ -83,10 +83,11 @@ void expect_no_reports(const std::string& output) {
     EXPECT_EQ(output.find(bad), std::string::npos) << "'" << bad << "' in:\n" << output;
 }
 
-// The temporal pipeline is off in the soaks: on lavapipe (Mesa 22.3) its frames grow the
-// resident set by about 310 KiB each, without end, held by the driver's queue thread and freed
-// at vkDestroyDevice (docs/reliability.md); the DISABLED_ tests below show it.
-const std::string k_temporal = " --set temporal.enabled=false";
+// The soaks run the default frame, temporal pipeline on. It once grew the resident set by ~310
+// KiB a frame on lavapipe (Mesa 22.3): the driver compiled the reprojection shader anew at every
+// bind, specialised on its uniform buffer, and kept each copy (shaders/reproject.comp says why it
+// now reads a storage buffer). The render soak also runs with the pipeline off.
+const std::string k_no_temporal = " --set temporal.enabled=false";
 
 void soak_demo(const std::string& settings, uint32_t frames) {
   if (std::system("command -v xvfb-run > /dev/null") != 0)
@@ -156,11 +157,7 @@ uint64_t resident_kib_of(pid_t pid) {
 }
 
 TEST(Soak, DemoThroughRandomResizesMinimisesAndSceneReloads) {
-  soak_demo(k_temporal, soak_frames(240));
-}
-
-TEST(Soak, DISABLED_DemoWithTheTemporalPipeline) {
-  soak_demo("", soak_frames(800));
+  soak_demo("", soak_frames(240));
 }
 
 void soak_render(const std::string& name, const std::string& settings, uint32_t frames) {
@@ -216,11 +213,11 @@ constexpr uint32_t k_short_render_frames = 150;
 #endif
 
 TEST(Soak, LongRenderKeepsResidentMemoryFlat) {
-  soak_render("render", k_temporal, soak_frames(k_short_render_frames));
+  soak_render("render", "", soak_frames(k_short_render_frames));
 }
 
-TEST(Soak, DISABLED_LongRenderWithTheTemporalPipeline) {
-  soak_render("render_temporal", "", soak_frames(800));
+TEST(Soak, LongRenderWithoutTheTemporalPipelineKeepsResidentMemoryFlat) {
+  soak_render("render_no_temporal", k_no_temporal, soak_frames(k_short_render_frames));
 }
 
 }  // namespace
