@@ -14,6 +14,7 @@
 #include "vk/check.h"
 #include "vk/env_switch.h"
 #include "vk/fault_injection.h"
+#include "vk/gpu_wait.h"
 
 namespace {
 
@@ -268,6 +269,12 @@ int main(int argc, char** argv) {
 
   if (std::string error = fault::configure_from_environment(); !error.empty()) {
     std::fprintf(stderr, "nimbus: %s\n", error.c_str());
+    return k_exit_bad_input;
+  }
+  try {
+    gpu_wait_policy();  // NIMBUS_GPU_TIMEOUT_S, refused before any GPU work
+  } catch (const EnvSwitchError& e) {
+    std::fprintf(stderr, "nimbus: %s\n", e.what());
     return k_exit_bad_input;
   }
   install_signal_cleanup();  // SIGINT, SIGTERM: remove temporaries, exit 130 / 143

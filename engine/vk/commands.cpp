@@ -1,8 +1,13 @@
 #include "vk/commands.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
 #include "vk/check.h"
 #include "vk/context.h"
 #include "vk/fault_injection.h"
+#include "vk/gpu_wait.h"
 
 namespace nimbus {
 
@@ -38,11 +43,34 @@ VkCommandBuffer CommandRunner::begin(std::string what) {
   return cmd_;
 }
 
-void CommandRunner::submit_and_wait(uint64_t timeout_ns) {
-  submit_and_wait(VK_NULL_HANDLE, VK_NULL_HANDLE, timeout_ns);
+void CommandRunner::submit_and_wait() {
+  submit_and_wait(VK_NULL_HANDLE, VK_NULL_HANDLE);
 }
 
-void CommandRunner::submit_and_wait(VkSemaphore wait, VkSemaphore signal, uint64_t timeout_ns) {
+VkResult CommandRunner::wait_for_fence() const {
+  using clock = std::chrono::steady_clock;
+  const GpuWaitPolicy& policy = gpu_wait_policy();
+  const clock::time_point start = clock::now();
+  auto waited = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+  double next_note = policy.first_note_s;
+  for (;;) {
+    // Waits of at most a second, so that the notes and the limit keep to the second; a zero
+    // timeout only polls the fence.
+    double slice_s = 1.0;
+    if (policy.limit_s > 0) slice_s = std::clamp(policy.limit_s - waited(), 0.0, 1.0);
+    VkResult result = vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE,
+                                      static_cast<uint64_t>(slice_s * 1e9));
+    if (result != VK_TIMEOUT) return result;
+    const double now = waited();
+    if (policy.limit_s > 0 && now >= policy.limit_s) return VK_TIMEOUT;
+    if (now >= next_note) {
+      std::fprintf(stderr, "%s\n", gpu_wait_note(what_, now).c_str());
+      next_note += policy.note_every_s;
+    }
+  }
+}
+
+void CommandRunner::submit_and_wait(VkSemaphore wait, VkSemaphore signal) {
   NIMBUS_VK(vkEndCommandBuffer(cmd_));
   VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
   cmd_info.commandBuffer = cmd_;
@@ -62,14 +90,16 @@ void CommandRunner::submit_and_wait(VkSemaphore wait, VkSemaphore signal, uint64
   VkResult result = vkQueueSubmit2(context_.queue(), 1, &submit, fence_);
   if (result == VK_SUCCESS) {
     pending_ = true;
-    result = vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, timeout_ns);
+    result = wait_for_fence();
     // Injected after a real submission: the work is pending, as when a GPU is lost mid-frame.
     if (fault::should_fail(fault::Site::Submit)) result = VK_ERROR_DEVICE_LOST;
   }
-  if (result == VK_TIMEOUT)
-    throw VulkanError("the GPU did not finish " + what_ + " within " +
-                          std::to_string(timeout_ns / 1000000000ull) + " s",
-                      result);
+  if (result == VK_TIMEOUT) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", gpu_wait_policy().limit_s);
+    throw VulkanError(
+        "the GPU did not finish " + what_ + " within NIMBUS_GPU_TIMEOUT_S=" + limit + " s", result);
+  }
   if (result == VK_ERROR_DEVICE_LOST)
     throw VulkanError("the GPU was lost (VK_ERROR_DEVICE_LOST) during " + what_ +
                           ": a driver crash, a GPU hang or a timeout",
