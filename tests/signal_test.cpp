@@ -100,6 +100,20 @@ TEST(Signals, SigintDuringAProfileCsvWriteExits130AndLeavesNothing) {
   EXPECT_EQ(listing(dir / "out"), std::vector<std::string>{});
 }
 
+// The benchmark's report is written last, file by file: a signal during bench.md leaves the
+// folder as it was (no report yet, no temporary).
+TEST(Signals, SigtermDuringABenchReportWriteExits143AndLeavesNothing) {
+  const fs::path dir = out_dir();
+  const fs::path md = dir / "out" / "bench.md";
+  const int code = interrupt_write(
+      "bench --width 16 --height 16 --frames 1 --warmup 0 --rounds 1 "
+      "--resolutions 16x16 --out-dir " +
+          (dir / "out").string(),
+      md, SIGTERM, dir / "log");
+  EXPECT_EQ(code, 143) << read_text(dir / "log");
+  EXPECT_EQ(listing(dir / "out"), std::vector<std::string>{});
+}
+
 // Before any file is written: the exit code is the same and the folder stays empty.
 TEST(Signals, SigtermWhileRenderingExits143) {
   const fs::path dir = out_dir();
