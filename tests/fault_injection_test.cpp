@@ -16,16 +16,14 @@
 #include <sstream>
 
 #include "run_command.h"
+#include "test_folder.h"
 
 namespace {
 namespace fs = std::filesystem;
 
 // A fresh output folder per test, so the tests can run in parallel.
-fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "fault_injection" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+fs::path fresh_dir() {
+  return fresh_test_folder("fault_injection");
 }
 
 std::string quoted(const fs::path& p) {
@@ -163,8 +161,8 @@ std::string baked_noise(const fs::path& dir) {
 
 // render --out x.png and x.exr: each allocation case, the first and the last submission, the
 // write. The earlier file of the same name stays.
-void check_render_single(const std::string& name, const std::string& extension) {
-  const fs::path dir = fresh_dir(name);
+void check_render_single(const std::string& extension) {
+  const fs::path dir = fresh_dir();
   const fs::path out = dir / ("out" + extension);
   const std::string args =
       "render" + k_small + " --frames 3" + baked_noise(dir) + " --out " + quoted(out);
@@ -182,17 +180,17 @@ void check_render_single(const std::string& name, const std::string& extension) 
 }
 
 TEST(FaultInjection, RenderPngFailsCleanlyOnEachFault) {
-  check_render_single("render_png", ".png");
+  check_render_single(".png");
 }
 
 TEST(FaultInjection, RenderExrFailsCleanlyOnEachFault) {
-  check_render_single("render_exr", ".exr");
+  check_render_single(".exr");
 }
 
 // A %d sequence: a fault during frame k leaves frames 0 to k-1, each complete, and the earlier
 // file of frame k untouched; a full disk on frame 1 is exit 1 like a single file's.
 TEST(FaultInjection, RenderSequenceKeepsOnlyCompleteFrames) {
-  const fs::path root = fresh_dir("render_sequence"), dir = root / "frames";
+  const fs::path root = fresh_dir(), dir = root / "frames";
   fs::create_directories(dir);
   const std::string args = "render" + k_small + " --frames 3" + baked_noise(root) + " --out " +
                            quoted(dir / "frame_%04d.png");
@@ -224,7 +222,7 @@ TEST(FaultInjection, RenderSequenceKeepsOnlyCompleteFrames) {
 // bake-noise writes three volumes: a full disk on the second leaves the first complete and no
 // temporary; an allocation or the GPU failing leaves nothing.
 TEST(FaultInjection, BakeNoiseFailsCleanlyOnEachFault) {
-  const fs::path dir = fresh_dir("bake_noise");
+  const fs::path dir = fresh_dir();
   const std::string args = "bake-noise --out " + quoted(dir);
   const SiteCounts counts = count_sites(nimbus(args));
   ASSERT_EQ(counts.writes, 3u);
@@ -241,7 +239,7 @@ TEST(FaultInjection, BakeNoiseFailsCleanlyOnEachFault) {
 // profile --csv --trace: the files are written after the measurement, so a fault before them
 // leaves neither; a full disk on the trace leaves the complete CSV and no temporary.
 TEST(FaultInjection, ProfileFailsCleanlyOnEachFault) {
-  const fs::path dir = fresh_dir("profile");
+  const fs::path dir = fresh_dir();
   const std::string args = "profile" + k_small + " --frames 3 --warmup 1 --csv " +
                            quoted(dir / "p.csv") + " --trace " + quoted(dir / "p.json");
   const SiteCounts counts = count_sites(nimbus(args));
@@ -265,7 +263,7 @@ TEST(FaultInjection, ProfileFailsCleanlyOnEachFault) {
 // bench --out-dir, at the smallest matrix: a fault in the middle of the measurements leaves no
 // file at all, a full disk on the first file leaves none either.
 TEST(FaultInjection, BenchFailsCleanlyOnEachFault) {
-  const fs::path dir = fresh_dir("bench");
+  const fs::path dir = fresh_dir();
   const std::string args =
       "bench --width 32 --height 18 --frames 1 --warmup 0 --resolutions "
       "32x18 --out-dir " +
@@ -289,7 +287,7 @@ TEST(FaultInjection, BenchFailsCleanlyOnEachFault) {
 TEST(FaultInjection, DemoFailsCleanlyOnEachFault) {
   if (std::system("command -v xvfb-run > /dev/null") != 0)
     GTEST_SKIP() << "xvfb-run is not installed (cmake/install-deps.sh installs it)";
-  const fs::path dir = fresh_dir("demo");
+  const fs::path dir = fresh_dir();
   const std::string command = nimbus_in_xvfb(
       "demo --width 64 --height 64 --frames 3 --screenshot " + quoted(dir / "shot.png"));
   const SiteCounts counts = count_sites(command);
@@ -308,7 +306,7 @@ TEST(FaultInjection, DemoFailsCleanlyOnEachFault) {
 // A malformed NIMBUS_FAULT is bad input: exit 2 naming the variable, before any GPU work (so no
 // output file either).
 TEST(FaultInjection, MalformedValueIsRefusedUpFront) {
-  const fs::path dir = fresh_dir("malformed");
+  const fs::path dir = fresh_dir();
   for (const char* value : {"", "alloc", "alloc:", "alloc:0", "alloc:-1", "alloc:1x", "alloc:01",
                             "alloc:99999999999", "boom:3", "ALLOC:1", "count:1", " alloc:1"}) {
     CommandResult r =

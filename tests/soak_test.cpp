@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "run_command.h"
+#include "test_folder.h"
 
 extern char** environ;
 
@@ -34,13 +35,6 @@ uint64_t allowed_growth_kib(uint64_t warm_kib) {
 uint32_t soak_frames(uint32_t short_default) {
   const char* value = std::getenv("NIMBUS_SOAK_FRAMES");
   return value && *value ? uint32_t(std::strtoul(value, nullptr, 10)) : short_default;
-}
-
-fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "soak" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
 }
 
 // The sanitizer build's allocator keeps freed memory in a quarantine (256 MiB by default) that
@@ -160,8 +154,8 @@ TEST(Soak, DemoThroughRandomResizesMinimisesAndSceneReloads) {
   soak_demo("", soak_frames(240));
 }
 
-void soak_render(const std::string& name, const std::string& settings, uint32_t frames) {
-  const fs::path dir = fresh_dir(name);
+void soak_render(const std::string& settings, uint32_t frames) {
+  const fs::path dir = fresh_test_folder("soak");
   const fs::path log = dir / "render.log";
   const std::string command = k_asan_quarantine + "exec " + NIMBUS_BINARY +
                               " render --validation --width 64 --height 36 --frames " +
@@ -213,11 +207,11 @@ constexpr uint32_t k_short_render_frames = 150;
 #endif
 
 TEST(Soak, LongRenderKeepsResidentMemoryFlat) {
-  soak_render("render", "", soak_frames(k_short_render_frames));
+  soak_render("", soak_frames(k_short_render_frames));
 }
 
 TEST(Soak, LongRenderWithoutTheTemporalPipelineKeepsResidentMemoryFlat) {
-  soak_render("render_no_temporal", k_no_temporal, soak_frames(k_short_render_frames));
+  soak_render(k_no_temporal, soak_frames(k_short_render_frames));
 }
 
 }  // namespace
