@@ -154,6 +154,25 @@ TEST(Soak, DemoThroughRandomResizesMinimisesAndSceneReloads) {
   soak_demo("", soak_frames(240));
 }
 
+// The render's resident set after warm-up and at the end, from samples over its whole run.
+// Warm: the median of the samples from just after the noise bake's peak (the largest sample of
+// the first half; what the bake staged is freed after it), and at least a quarter in, to 60% of
+// the run. Last: the median of 80% to 90% (the last tenth is the tear-down, which frees what the
+// driver held). Medians, because the sanitizer build's resident set dips and swings by tens of
+// MiB for a moment (after the bake: 610 -> 460 -> 490 MiB within a second) while a leak moves
+// every sample.
+std::pair<uint64_t, uint64_t> warm_and_last(const std::vector<uint64_t>& samples) {
+  const size_t n = samples.size();
+  const size_t peak = std::max_element(samples.begin(), samples.begin() + n / 2) - samples.begin();
+  auto median = [&](size_t from, size_t to) {
+    std::vector<uint64_t> part(samples.begin() + from, samples.begin() + std::max(to, from + 1));
+    std::nth_element(part.begin(), part.begin() + part.size() / 2, part.end());
+    return part[part.size() / 2];
+  };
+  const size_t warm_from = std::max(n / 4, peak + n / 20);
+  return {median(warm_from, n * 6 / 10), median(n * 8 / 10, n * 9 / 10)};
+}
+
 void soak_render(const std::string& settings, uint32_t frames) {
   const fs::path dir = fresh_test_folder("soak");
   const fs::path log = dir / "render.log";
@@ -179,13 +198,8 @@ void soak_render(const std::string& settings, uint32_t frames) {
   output << in.rdbuf();
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output.str();
   expect_no_reports(output.str());
-  ASSERT_GE(samples.size(), 10u) << "the run was too short to sample";
-  // Warm once the noise is baked and the first frames ran: the lowest sample of the run's second
-  // quarter (the bake's peak can reach into it; with a leak the lowest is its start). The last
-  // tenth is the tear-down, which frees what the driver held, so "last" is at nine tenths.
-  const uint64_t warm =
-      *std::min_element(samples.begin() + samples.size() / 4, samples.begin() + samples.size() / 2);
-  const uint64_t last = samples[samples.size() * 9 / 10];
+  ASSERT_GE(samples.size(), 20u) << "the run was too short to sample";
+  const auto [warm, last] = warm_and_last(samples);
   const uint64_t max = *std::max_element(samples.begin(), samples.end());
   std::printf(
       "render --frames %u: %.0f s, resident memory first %llu KiB, after warm-up %llu "
@@ -198,8 +212,8 @@ void soak_render(const std::string& settings, uint32_t frames) {
 
 // The short run's length. In the sanitizer build, ASan's allocator and the validation layer settle
 // over the first ~150 frames (resident memory rose 397 -> 498 MiB there, then stayed within 2%,
-// 502 -> 510 MiB, over 2000 frames), so its run is longer: the warm sample, a quarter of the way
-// in, then falls after the rise.
+// 502 -> 510 MiB, over 2000 frames), so its run is longer: the warm window, at least a quarter
+// of the way in, then falls after the rise.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr uint32_t k_short_render_frames = 800;
 #else
