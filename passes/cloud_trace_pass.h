@@ -22,26 +22,25 @@ inline void add_clear_counters_pass(RenderGraph& graph, BufferHandle counters) {
   });
 }
 
-// The cloud march at width x height, or (quarter_resolution) one pixel of every 2x2 block into
-// half-width, half-height images; adds its work to `counters` (see add_clear_counters_pass).
-// Given `light_volume` (optimise.light_volume, light_volume_pass.h) it reads the light cone from
-// it instead of sampling the cone per step.
+// The cloud march at width x height, or (block 2 or 4: temporal.block) one pixel of every
+// block x block square into images 1/block the width and height; adds its work to `counters`
+// (see add_clear_counters_pass). Given `light_volume` (optimise.light_volume,
+// light_volume_pass.h) it reads the light cone from it instead of sampling the cone per step.
 inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle frame_params,
                                               const CloudTextureHandles& textures,
                                               BufferHandle counters,
                                               std::optional<ImageHandle> light_volume,
-                                              uint32_t width, uint32_t height,
-                                              bool quarter_resolution) {
-  const uint32_t scale = quarter_resolution ? 2 : 1;
+                                              uint32_t width, uint32_t height, uint32_t block) {
+  const uint32_t scale = block;
   const uint32_t w = (width + scale - 1) / scale, h = (height + scale - 1) / scale;
   const ImageDesc desc{.width = w, .height = h, .format = VK_FORMAT_R16G16B16A16_SFLOAT};
-  const std::string suffix = quarter_resolution ? " (quarter)" : "";
+  const std::string suffix = block == 1 ? "" : block == 2 ? " (quarter)" : " (1/16)";
   CloudTraceOutputs out{
       graph.create_image("clouds" + suffix, desc),
       graph.create_image("cloud depth" + suffix,
                          {.width = w, .height = h, .format = VK_FORMAT_R32_SFLOAT}),
       graph.create_image("cloud debug" + suffix, desc)};
-  PassBuilder pass = graph.add_pass(quarter_resolution ? "cloud trace (quarter)" : "cloud trace");
+  PassBuilder pass = graph.add_pass("cloud trace" + suffix);
   pass.shader(light_volume ? "clouds_light_volume" : "clouds")
       .uniform_read(frame_params)
       .sampled_read(textures.base, SamplerKind::LinearRepeat)
@@ -54,7 +53,8 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
       .storage_write(out.depth);
   if (light_volume) pass.sampled_read(*light_volume);  // LinearClamp: the box's faces extend out
   pass.execute([=](PassContext& ctx) {
-    ctx.dispatch(PassContext::groups(w, NIMBUS_TILE), PassContext::groups(h, NIMBUS_TILE));
+    ctx.dispatch(PassContext::groups(w, NIMBUS_TRACE_GROUP_X),
+                 PassContext::groups(h, NIMBUS_TRACE_GROUP_Y));
   });
   return out;
 }

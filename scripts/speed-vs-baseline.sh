@@ -21,6 +21,9 @@
 # replaced only when the run completes). Settings (environment):
 #   ROUNDS=3  RESOLUTIONS="640x360 1280x720 1920x1080"  QUALITY_SIZE=320x180
 #   REF_FRAMES=16  STEPS_FACTOR=4  SCENES="all shipped"  SKIP_SPEED=0  SKIP_QUALITY=0
+#   SKIP_GPU_TIMES=0 (1: only the CPU-time table of step 1)
+# Step 1 also measures the CPU time per frame of each build's `render` process (see cpu_ms),
+# the steadier figure on a shared CPU.
 # Frames per timing run fall with the resolution (8, 4, 2 measured after 1-2 warm-up) so the
 # whole script stays around 20 minutes on a 2-core CPU with lavapipe.
 set -euo pipefail
@@ -80,7 +83,45 @@ say "Device: $("$new" devices 2>/dev/null | sed -n 's/^selected: //p' | head -n1
 say "Date: $(date -u +%Y-%m-%d). One run of \`scripts/speed-vs-baseline.sh\`, builds interleaved."
 say ""
 
+# CPU seconds of a whole `render` process (user + system, lavapipe's worker threads included),
+# in ms: bash's `time` reports the children's CPU time.
+cpu_ms() {
+  local TIMEFORMAT='%3U %3S'
+  { time "$@" >/dev/null 2>&1; } 2>&1 | awk '{ printf "%.0f\n", ($1 + $2) * 1000 }'
+}
+
 if [ "$SKIP_SPEED" = 0 ]; then
+  # On a shared CPU the wall-clock (GPU-timer) times swing by a third between identical runs;
+  # the CPU time a frame costs swings far less. Per build and resolution:
+  # (cpu(N + 1 frames) - cpu(1 frame)) / N, which leaves out start-up and the noise bake; the
+  # fastest of the rounds (contention only ever adds time).
+  say "## Speed: default scene, CPU time per frame"
+  say ""
+  say "| resolution | frames x rounds | baseline CPU ms/frame | new CPU ms/frame | ratio per round | ratio of the fastest |"
+  say "|---|---:|---:|---:|---|---:|"
+  for res in $RESOLUTIONS; do
+    read -r frames warmup <<<"$(frames_for "$res")"
+    : >"$tmp/a_cpu"; : >"$tmp/b_cpu"; : >"$tmp/cpu_ratio"
+    for ((round = 1; round <= ROUNDS; ++round)); do
+      for side in a b; do
+        bin=$baseline; [ $side = b ] && bin=$new
+        echo "cpu: $res round $round/$ROUNDS $( [ $side = a ] && echo baseline || echo new )" >&2
+        args=(render --width "${res%x*}" --height "${res#*x}" --out "$tmp/cpu.png")
+        one=$(cpu_ms "$bin" "${args[@]}" --frames 1)
+        many=$(cpu_ms "$bin" "${args[@]}" --frames $((frames + 1)))
+        echo $(( (many - one) / frames )) >>"$tmp/${side}_cpu"
+      done
+      awk -v a="$(tail -n1 "$tmp/a_cpu")" -v b="$(tail -n1 "$tmp/b_cpu")" 'BEGIN { printf "%.2f\n", a / b }' >>"$tmp/cpu_ratio"
+    done
+    a_best=$(sort -g "$tmp/a_cpu" | head -n1); b_best=$(sort -g "$tmp/b_cpu" | head -n1)
+    say "| $res | $frames x $ROUNDS | $a_best | $b_best | $(paste -sd' ' "$tmp/cpu_ratio") | $(awk -v a="$a_best" -v b="$b_best" 'BEGIN { printf "%.2f", a / b }') |"
+  done
+  say ""
+  say "Machine load (1-minute average) at the end: $(cut -d' ' -f1 /proc/loadavg)."
+  say ""
+fi
+
+if [ "$SKIP_SPEED" = 0 ] && [ "${SKIP_GPU_TIMES:-0}" = 0 ]; then
   say "## Speed: default scene, median GPU time"
   say ""
   say "| resolution | frames x rounds | baseline frame ms | new frame ms | baseline cloud ms | new cloud ms | frame ratio per round | median ratio |"

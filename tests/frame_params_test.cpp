@@ -99,6 +99,39 @@ TEST(FrameParams, LinkPreviousKeepsThePreviousCameraAndWind) {
   EXPECT_NE(second.wind.prev_offset_m, second.wind.offset_m);
 }
 
+// With temporal.block b, b^2 consecutive frames trace each pixel of a b x b block once; two
+// consecutive frames never trace the same pixel; each pixel's own
+// sample count (which sets the blend and the ray-start jitter) advances once per b^2 frames.
+TEST(FrameParams, TemporalBlockVisitsEveryPixelOnceInBlockSquaredFrames) {
+  for (int block : {2, 4}) {
+    Scene s = scene_defaults();
+    s.temporal.block = float(block);
+    const uint32_t n = uint32_t(block * block);
+    std::vector<int> visits(n, 0);
+    int previous_x = -10, previous_y = -10;
+    for (uint32_t frame = 0; frame < 2 * n; ++frame) {
+      gpu::FrameParams p = make_frame_params(s, 64, 32, frame, 0);
+      EXPECT_EQ(p.temporal.trace_scale, uint32_t(block));
+      const int x = int(p.temporal.trace_offset_x), y = int(p.temporal.trace_offset_y);
+      ASSERT_LT(x, block);
+      ASSERT_LT(y, block);
+      if (frame < n) ++visits[size_t(y * block + x)];
+      EXPECT_FALSE(x == previous_x && y == previous_y) << "block " << block << " frame " << frame;
+      previous_x = x;
+      previous_y = y;
+      const gpu::FrameParams first = make_frame_params(s, 64, 32, frame % n, 0);
+      EXPECT_EQ(p.march.jitter == first.march.jitter, frame < n) << "frame " << frame;
+    }
+    for (int v : visits) EXPECT_EQ(v, 1) << "block " << block;
+  }
+  Scene off = scene_defaults();
+  off.temporal.enabled = false;
+  off.temporal.block = 4;
+  gpu::FrameParams p = make_frame_params(off, 64, 32, 5, 0);
+  EXPECT_EQ(p.temporal.trace_scale, 1u);
+  EXPECT_EQ(p.temporal.trace_offset_x + p.temporal.trace_offset_y, 0u);
+}
+
 TEST(SwitchTable, EachSwitchSetsExactlyItsOwnFlag) {
   uint32_t all = 0;
   for (const SceneSwitch& sw : scene_switches()) {

@@ -69,6 +69,8 @@ TEST(Scene, RulesAcrossKeysAreChecked) {
             "test.json: clouds.top_km (3.1) must be at least 0.2 above clouds.bottom_km (3)");
   EXPECT_EQ(error_of(R"({"march": {"min_steps": 64, "max_steps": 32}})"),
             "test.json: march.max_steps (32) must not be below march.min_steps (64)");
+  EXPECT_EQ(error_of(R"({"temporal": {"block": 3}})"),
+            "test.json: temporal.block (3) must be 2 or 4");
 }
 
 TEST(Scene, DuplicateKeysAreRefusedNamingTheKey) {
@@ -124,8 +126,8 @@ TEST(Scene, ErrorsStayOneLineWhateverTheKey) {
 
 TEST(Scene, AKeyAtTheEndOfItsRangeSavesAndLoadsAgain) {
   // 0.99 as a float is 0.9900000095...: saved with every digit, it would lie outside [0, 0.99].
-  Scene s = parse_scene(R"({"light": {"eccentricity": 0.99}, "tonemap": {"exposure": 0.01}})",
-                        "t.json");
+  Scene s =
+      parse_scene(R"({"light": {"eccentricity": 0.99}, "tonemap": {"exposure": 0.01}})", "t.json");
   const std::string saved = scene_to_json(s);
   EXPECT_NE(saved.find("\"eccentricity\": 0.99,"), std::string::npos) << saved;
   Scene back = parse_scene(saved, "saved.json");

@@ -1,9 +1,13 @@
 // The temporal pipeline against full-resolution references (lavapipe, validation on): a static
 // view converges, a moving camera stays close to the reference for each frame's camera, a
-// cloud edge moving over clear sky leaves no trail, and the first frame shows no garbage.
+// cloud edge moving over clear sky leaves no trail, and the first frame shows no garbage; each
+// for temporal.block 2 (one pixel of every 2x2 traced per frame) and 4 (one of every 4x4).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
+#include <tuple>
 
 #include "gpu_test_support.h"
 #include "image_compare.h"
@@ -41,54 +45,81 @@ std::vector<uint8_t> reference(const Scene& scene, uint64_t frame, uint32_t fram
   return renderer().render({.frame = {.scene = s, .width = W, .height = H}, .frames = frames}).ldr;
 }
 
-class StaticView : public ::testing::TestWithParam<std::string> {};
+// The scene with temporal.block = `block`.
+Scene with_block(Scene scene, int block) {
+  scene.temporal.block = float(block);
+  return scene;
+}
 
+// Every test below runs for both blocks.
+std::string block_name(const ::testing::TestParamInfo<int>& info) {
+  return "block" + std::to_string(info.param);
+}
+
+class StaticView : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+
+// Each pixel gets 4 samples of its own: 16 frames with block 2, 64 with block 4.
 TEST_P(StaticView, ConvergesToTheFullResolutionReference) {
   ValidationGuard guard;
-  Scene scene = embedded_scene(GetParam());
-  std::vector<uint8_t> temporal = render_frames(scene, 16).back();
+  const auto& [name, block] = GetParam();
+  Scene scene = with_block(embedded_scene(name), block);
+  const uint32_t frames = 4 * block * block;
+  std::vector<uint8_t> temporal = render_frames(scene, frames).back();
   auto diff = compare_rgba8(temporal, reference(scene, 0, 32));
-  std::printf("%s static, 16 frames: PSNR %.1f dB against the converged reference\n",
-              GetParam().c_str(), diff.psnr_db);
+  std::printf("%s static, block %d, %u frames: PSNR %.1f dB against the converged reference\n",
+              name.c_str(), block, frames, diff.psnr_db);
   EXPECT_GE(diff.psnr_db, 35.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, StaticView, ::testing::Values("cumulus", "bench-horizon"),
+INSTANTIATE_TEST_SUITE_P(Scenes, StaticView,
+                         ::testing::Combine(::testing::Values("cumulus", "bench-horizon"),
+                                            ::testing::Values(2, 4)),
                          [](const auto& info) {
-                           std::string n = info.param;
+                           std::string n = std::get<0>(info.param);
                            std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
+                           return n + "_block" + std::to_string(std::get<1>(info.param));
                          });
 
-void expect_tracks_moving_camera(const Scene& scene, const char* what) {
-  const uint32_t frames = 12, warm_up = 4;
+class Block : public ::testing::TestWithParam<int> {};
+INSTANTIATE_TEST_SUITE_P(Blocks, Block, ::testing::Values(2, 4), block_name);
+
+// `min_psnr`: 30 dB for block 2. Block 4 (not the default) reconstructs fast motion less well:
+// each pixel is refreshed once in 16 frames and the clip box spans 12 pixels; its bounds are what
+// it measured less ~0.5 dB (docs/benchmarks.md, "temporal.block").
+void expect_tracks_moving_camera(const Scene& scene, const char* what, double min_psnr = 30.0) {
+  // Warm-up: until every pixel has been traced once (4 frames with block 2, 16 with block 4).
+  const uint32_t warm_up = uint32_t(scene.temporal.block * scene.temporal.block),
+                 frames = warm_up + 8;
   auto sequence = render_frames(scene, frames);
   double worst = 1e9;
   for (uint32_t f = warm_up; f < frames; ++f) {
     auto diff = compare_rgba8(sequence[f], reference(scene, f, 8));
     worst = std::min(worst, diff.psnr_db);
-    EXPECT_GE(diff.psnr_db, 30.0) << what << " frame " << f;
+    EXPECT_GE(diff.psnr_db, min_psnr) << what << " frame " << f;
   }
-  std::printf("%s: worst PSNR %.1f dB over frames %u-%u\n", what, worst, warm_up, frames - 1);
+  std::printf("%s, block %g: worst PSNR %.1f dB over frames %u-%u\n", what, scene.temporal.block,
+              worst, warm_up, frames - 1);
 }
 
-TEST(MovingCamera, PanStaysCloseToEachFramesReference) {
+TEST_P(Block, PanStaysCloseToEachFramesReference) {
   ValidationGuard guard;
-  Scene scene = embedded_scene("cumulus");
+  Scene scene = with_block(embedded_scene("cumulus"), GetParam());
   scene.path.yaw_dps = 90;  // 3 degrees a frame at 30 frames per second
-  expect_tracks_moving_camera(scene, "pan 3 deg/frame");
+  // Block 4 measured 29.1 dB at worst over frames 16-23 (block 2: 34.6 over frames 4-11).
+  expect_tracks_moving_camera(scene, "pan 3 deg/frame", GetParam() == 4 ? 28.5 : 30.0);
 }
 
-TEST(MovingCamera, ForwardFlightStaysCloseToEachFramesReference) {
+TEST_P(Block, ForwardFlightStaysCloseToEachFramesReference) {
   ValidationGuard guard;
-  Scene scene = embedded_scene("bench-horizon");
+  Scene scene = with_block(embedded_scene("bench-horizon"), GetParam());
   scene.path.forward_mps = 1500;  // 50 m a frame (Mach 4.5: far faster than any aircraft)
-  expect_tracks_moving_camera(scene, "forward 50 m/frame");
+  // Block 4 measured 27.5 dB at worst over frames 16-23 (block 2: 32.1 over frames 4-11).
+  expect_tracks_moving_camera(scene, "forward 50 m/frame", GetParam() == 4 ? 27.0 : 30.0);
 }
 
-TEST(MovingCamera, WindMovingCloudEdgesLeaveNoTrail) {
+TEST_P(Block, WindMovingCloudEdgesLeaveNoTrail) {
   ValidationGuard guard;
-  Scene scene = embedded_scene("bench-40");
+  Scene scene = with_block(embedded_scene("bench-40"), GetParam());
   scene.wind.speed_mps = 150;
   scene.path.frame_s = 1.0;  // clouds move 150 m a frame, a few pixels here
   const uint32_t frames = 12;
@@ -113,31 +144,36 @@ TEST(MovingCamera, WindMovingCloudEdgesLeaveNoTrail) {
     trail += is_sky && differs;
   }
   double fraction = double(trail) / std::max<size_t>(clear_pixels, 1);
-  std::printf("wind 150 m/frame: %zu clear-sky pixels, %.2f%% show a trail\n", clear_pixels,
-              100.0 * fraction);
+  std::printf("wind 150 m/frame, block %d: %zu clear-sky pixels, %.2f%% show a trail\n", GetParam(),
+              clear_pixels, 100.0 * fraction);
   ASSERT_GT(clear_pixels, size_t(W * H / 10)) << "the test view needs clear sky";
-  EXPECT_LT(fraction, 0.01);
+  // Block 2: 0.25% measured; block 4: 1.28% (its clip box spans 12 pixels, so an edge that moved
+  // keeps some of its old colour near it).
+  EXPECT_LT(fraction, GetParam() == 4 ? 0.02 : 0.01);
 }
 
-TEST(Temporal, FirstFrameShowsNoGarbage) {
+TEST_P(Block, FirstFrameShowsNoGarbage) {
   ValidationGuard guard;
-  Scene scene = embedded_scene("cumulus");
+  Scene scene = with_block(embedded_scene("cumulus"), GetParam());
   std::vector<uint8_t> first = render_frames(scene, 1).front();
   auto diff = compare_rgba8(first, reference(scene, 0, 1));
-  std::printf("first frame: PSNR %.1f dB against a full-resolution frame\n", diff.psnr_db);
+  std::printf("first frame, block %d: PSNR %.1f dB against a full-resolution frame\n", GetParam(),
+              diff.psnr_db);
   EXPECT_GE(diff.psnr_db, 25.0);
 }
 
-TEST(Temporal, TracesAQuarterOfTheRays) {
+// Block 2 traces a quarter of the rays, block 4 a sixteenth.
+TEST_P(Block, TracesOneRayPerBlock) {
   ValidationGuard guard;
-  Scene scene = embedded_scene("bench-40");
-  RenderResult quarter = renderer().render({.frame = {.scene = scene, .width = W, .height = H}});
+  const int block = GetParam();
+  Scene scene = with_block(embedded_scene("bench-40"), block);
+  RenderResult part = renderer().render({.frame = {.scene = scene, .width = W, .height = H}});
   scene.temporal.enabled = false;
   RenderResult full = renderer().render({.frame = {.scene = scene, .width = W, .height = H}});
-  double ratio = double(full.counters.rays) / quarter.counters.rays;
-  std::printf("rays per frame: full %u, temporal %u (%.2fx fewer)\n", full.counters.rays,
-              quarter.counters.rays, ratio);
-  EXPECT_NEAR(ratio, 4.0, 0.2);
+  double ratio = double(full.counters.rays) / part.counters.rays;
+  std::printf("rays per frame, block %d: full %u, temporal %u (%.2fx fewer)\n", block,
+              full.counters.rays, part.counters.rays, ratio);
+  EXPECT_NEAR(ratio, block * block, 0.05 * block * block);
 }
 
 }  // namespace

@@ -175,6 +175,9 @@ void check_consistency(const Scene& s, const std::string& origin) {
     throw SceneError(origin + ": clouds.top_km (" + format_number(s.clouds.top_km) +
                      ") must be at least 0.2 above clouds.bottom_km (" +
                      format_number(s.clouds.bottom_km) + ")");
+  if (s.temporal.block != 2 && s.temporal.block != 4)
+    throw SceneError(origin + ": temporal.block (" + format_number(s.temporal.block) +
+                     ") must be 2 or 4");
   if (s.march.max_steps < s.march.min_steps)
     throw SceneError(origin + ": march.max_steps (" + format_number(s.march.max_steps) +
                      ") must not be below march.min_steps (" + format_number(s.march.min_steps) +

@@ -100,14 +100,24 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   float horizon_length = std::min(horizontal.y - horizontal.x, p.march.max_distance_m);
   p.march.horizon_length_m = std::max(horizon_length, 1.0f);
 
-  // Temporal: one pixel of each 2x2 block per frame, in an order that spreads them; every pixel
-  // is traced once in 4 frames, so its own sample count is frame / 4.   [8.2]
+  // Temporal: one pixel of each block x block square per frame (block 2 or 4), in an order that
+  // spreads them; every pixel is traced once in block^2 frames, so its own sample count is
+  // frame / block^2.   [8.2] The 4x4 order is the Bayer matrix's: the 2x2 order picks the
+  // quadrant from the low two bits of the frame and the pixel within it from the next two, so
+  // 16 frames visit all 16 pixels and consecutive ones lie far apart.
   const bool temporal = scene.temporal.enabled;
   static const uint32_t k_order[4][2] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
-  p.temporal.trace_scale = temporal ? 2 : 1;
-  p.temporal.trace_offset_x = temporal ? k_order[frame % 4][0] : 0;
-  p.temporal.trace_offset_y = temporal ? k_order[frame % 4][1] : 0;
-  const uint64_t samples_before = temporal ? frame / 4 : frame;
+  const uint32_t block = temporal ? uint32_t(scene.temporal.block) : 1;
+  const uint32_t phase = static_cast<uint32_t>(frame % (block * block));
+  p.temporal.trace_scale = block;
+  if (block == 4) {
+    p.temporal.trace_offset_x = 2 * k_order[phase & 3][0] + k_order[phase >> 2][0];
+    p.temporal.trace_offset_y = 2 * k_order[phase & 3][1] + k_order[phase >> 2][1];
+  } else {
+    p.temporal.trace_offset_x = temporal ? k_order[phase][0] : 0;
+    p.temporal.trace_offset_y = temporal ? k_order[phase][1] : 0;
+  }
+  const uint64_t samples_before = frame / (block * block);
   // A pixel's new sample joins its running mean with weight 1 / (n + 1), never below the blend.
   p.temporal.blend = std::max(1.0f / float(samples_before + 1), scene.temporal.blend);
   p.temporal.clip_sigma = scene.temporal.clip_sigma;

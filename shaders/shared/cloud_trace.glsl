@@ -4,7 +4,7 @@
 #define NIMBUS_CLOUD_TRACE_GLSL
 #include "shared/gpu_params.h"
 
-layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
+layout(local_size_x = NIMBUS_TRACE_GROUP_X, local_size_y = NIMBUS_TRACE_GROUP_Y) in;
 layout(set = 0, binding = 0) uniform Frame { FrameParams f; };
 layout(set = 0, binding = 1) uniform sampler3D base_noise;
 layout(set = 0, binding = 2) uniform sampler3D detail_noise;

@@ -84,6 +84,14 @@ using uint = uint32_t;
 
 // Workgroup size of every 2D image pass.
 #define NIMBUS_TILE 8
+// The cloud trace's workgroup (a define, so a build can try another: -DNIMBUS_TRACE_GROUP_X=..).
+// Measured on lavapipe at 640x360 (CPU ms/frame, docs/benchmarks.md): 8x8, 16x8, 32x4 and 16x4
+// within 4% of each other; 4x16 2x and 2x32 3.5x slower (lavapipe's 8-wide SIMD rows half or
+// quarter full).
+#ifndef NIMBUS_TRACE_GROUP_X
+#define NIMBUS_TRACE_GROUP_X 8
+#define NIMBUS_TRACE_GROUP_Y 8
+#endif
 
 // ---- noise baking ------------------------------------------------------------------------
 
@@ -305,8 +313,8 @@ NIMBUS_BLOCK(TemporalBlock) {
   float blend;           // weight of this frame's sample in a traced pixel's running mean
   float clip_sigma;      // history is clipped to the mean +- this many deviations
   float has_history;     // 1 when the previous frame's result exists, else 0
-  uint trace_scale;      // 1: every pixel traced; 2: one pixel of each 2x2 block
-  uint trace_offset_x;   // the block's pixel traced this frame, rotating over 4 frames
+  uint trace_scale;      // 1: every pixel traced; 2 or 4: one pixel of each 2x2 or 4x4 block
+  uint trace_offset_x;   // the block's pixel traced this frame, rotating over 4 or 16 frames
   uint trace_offset_y;
   uint pad0;
   uint pad1;

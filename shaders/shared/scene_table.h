@@ -109,6 +109,7 @@
 
 #define NIMBUS_SCENE_KEYS_temporal(X) \
   X(temporal, enabled, Switch, "enabled", "on/off", 0, 1, true, "trace a quarter of the pixels per frame and reproject the rest") \
+  X(temporal, block, Integer, "block", "pixels", 2, 4, 2, "with temporal on, one pixel of each block x block square is traced per frame: 2 or 4") \
   X(temporal, blend, Number, "blend", "", 0.02, 1, 0.1, "smallest weight of a new sample in a pixel's running mean") \
   X(temporal, clip_sigma, Number, "clip box", "sigmas", 0.5, 8, 2.5, "history is clipped to the mean +- this many deviations of the new samples nearby")
 
