@@ -89,6 +89,7 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
       {"optimise.cheap_lighting", [](Scene& s) -> Field { return &s.optimise.cheap_lighting; }},
       {"optimise.light_volume", [](Scene& s) -> Field { return &s.optimise.light_volume; }},
       {"temporal.enabled", [](Scene& s) -> Field { return &s.temporal.enabled; }},
+      {"temporal.block", [](Scene& s) -> Field { return &s.temporal.block; }},
       {"temporal.blend", [](Scene& s) -> Field { return &s.temporal.blend; }},
       {"temporal.clip_sigma", [](Scene& s) -> Field { return &s.temporal.clip_sigma; }},
       {"god_rays.enabled", [](Scene& s) -> Field { return &s.god_rays.enabled; }},
