@@ -26,11 +26,19 @@ inline void add_clear_counters_pass(RenderGraph& graph, BufferHandle counters) {
 // block x block square into images 1/block the width and height; adds its work to `counters`
 // (see add_clear_counters_pass). Given `light_volume` (optimise.light_volume,
 // light_volume_pass.h) it reads the light cone from it instead of sampling the cone per step.
+// The atmosphere lights and fades the clouds: sunlight from the transmittance LUT, sky light
+// from the sky irradiance, the aerial perspective froxels.
+struct CloudAtmosphere {
+  ImageHandle transmittance;  // atmosphere_luts_pass.h
+  ImageHandle irradiance;     // sky_irradiance_pass.h
+  ImageHandle aerial;         // aerial_perspective_pass.h
+};
 inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle frame_params,
                                               const CloudTextureHandles& textures,
                                               BufferHandle counters,
                                               std::optional<ImageHandle> light_volume,
-                                              uint32_t width, uint32_t height, uint32_t block) {
+                                              const CloudAtmosphere& atmosphere, uint32_t width,
+                                              uint32_t height, uint32_t block) {
   const uint32_t scale = block;
   const uint32_t w = (width + scale - 1) / scale, h = (height + scale - 1) / scale;
   const ImageDesc desc{.width = w, .height = h, .format = VK_FORMAT_R16G16B16A16_SFLOAT};
@@ -52,6 +60,9 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
       .storage_read_write(counters)
       .storage_write(out.depth);
   if (light_volume) pass.sampled_read(*light_volume);  // LinearClamp: the box's faces extend out
+  pass.sampled_read(atmosphere.transmittance)
+      .sampled_read(atmosphere.irradiance)
+      .sampled_read(atmosphere.aerial);
   pass.execute([=](PassContext& ctx) {
     ctx.dispatch(PassContext::groups(w, NIMBUS_TRACE_GROUP_X),
                  PassContext::groups(h, NIMBUS_TRACE_GROUP_Y));

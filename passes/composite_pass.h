@@ -12,7 +12,8 @@ namespace nimbus {
 inline ImageHandle add_composite_pass(RenderGraph& graph, ImageHandle sky, ImageHandle clouds,
                                       ImageHandle god_rays, ImageHandle cloud_debug,
                                       const CloudTextureHandles& textures, uint32_t debug_view,
-                                      glm::vec3 god_ray_color) {
+                                      glm::vec3 god_ray_color, ImageHandle sky_irradiance,
+                                      bool auto_exposure) {
   const ImageDesc desc = graph.resource(sky.index).image;
   ImageHandle hdr = graph.create_image("composite", desc);
   graph.add_pass("composite")
@@ -26,8 +27,10 @@ inline ImageHandle add_composite_pass(RenderGraph& graph, ImageHandle sky, Image
       .sampled_read(textures.detail, SamplerKind::LinearRepeat)
       .sampled_read(textures.weather, SamplerKind::LinearRepeat)
       .storage_write(hdr)
+      .sampled_read(sky_irradiance)  // sky_irradiance_pass.h: the sky's brightness
       .execute([=](PassContext& ctx) {
-        gpu::CompositeParams p{glm::vec4(god_ray_color, 0), desc.width, desc.height, debug_view, 0};
+        gpu::CompositeParams p{glm::vec4(god_ray_color, auto_exposure ? 1.0f : 0.0f), desc.width,
+                               desc.height, debug_view, 0};
         ctx.dispatch(p, PassContext::groups(desc.width, NIMBUS_TILE),
                      PassContext::groups(desc.height, NIMBUS_TILE));
       });

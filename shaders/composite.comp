@@ -2,7 +2,7 @@
 // Composite: full-resolution clouds (premultiplied) over the sky, plus god rays, in linear HDR.
 // In a debug view, the view's picture instead, in [0, 1] (the tonemap pass then only
 // sRGB-encodes it).   [3.2.2, 6.2.3]
-#include "shared/gpu_params.h"
+#include "shared/atmosphere.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
 layout(set = 0, binding = 0) uniform sampler2D sky;
@@ -13,12 +13,20 @@ layout(set = 0, binding = 4) uniform sampler3D base_noise;
 layout(set = 0, binding = 5) uniform sampler3D detail_noise;
 layout(set = 0, binding = 6) uniform sampler2D weather_map;
 layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D hdr;
+layout(set = 0, binding = 8) uniform sampler2D sky_irradiance;  // 2 x 1, per unit of sunlight
 layout(push_constant) uniform Push { CompositeParams p; };
 
 // Cold-to-hot colour ramp for the step-count heat map.
 vec3 heat(float x) {
   x = clamp(x, 0.0, 1.0);
   return clamp(vec3(1.5 * x - 0.25, 1.5 - abs(2.0 * x - 1.0) * 1.5, 1.0 - 2.0 * x) * 1.2, 0.0, 1.0);
+}
+
+// The auto-exposure's gain (shared/atmosphere.h) when god_ray_color.w says it is on.
+float god_ray_gain() {
+  if (p.god_ray_color.w == 0.0) return 1.0;
+  vec3 sky_light = texelFetch(sky_irradiance, ivec2(1, 0), 0).rgb;
+  return auto_exposure_gain(dot(sky_light, vec3(0.2126, 0.7152, 0.0722)));
 }
 
 void main() {
@@ -49,8 +57,10 @@ void main() {
     case NIMBUS_VIEW_STEPS: color = heat(debug.b / 256.0); break;
     case NIMBUS_VIEW_LIGHT_DENSITY: color = vec3(1.0 - exp(-debug.a * 0.5)); break;
     default:
+      // The sky and clouds are exposed already (shared/sky.glsl, exposed_sunlight); the god
+      // rays' colour is the sunlight at the camera, so they take the same auto-exposure here.
       color = texelFetch(sky, pixel, 0).rgb * (1.0 - cloud.a) + cloud.rgb +
-              textureLod(god_rays, uv, 0.0).r * p.god_ray_color.rgb;
+              textureLod(god_rays, uv, 0.0).r * p.god_ray_color.rgb * god_ray_gain();
       break;
   }
   imageStore(hdr, pixel, vec4(color, 1.0));

@@ -42,6 +42,7 @@ target_link_libraries(shader_bindings_test PRIVATE nimbus_shaders)
 nimbus_test(gpu_graph_test GPU LAYERS graph shared SOURCES gpu_graph_test.cpp)
 nimbus_test(scene_test LAYERS io SOURCES scene_test.cpp)
 nimbus_test(cloud_math_test LAYERS shared SOURCES cloud_math_test.cpp)
+nimbus_test(atmosphere_math_test LAYERS renderer SOURCES atmosphere_math_test.cpp)
 nimbus_test(frame_params_test LAYERS renderer SOURCES frame_params_test.cpp)
 nimbus_test(gpu_params_layout_test LAYERS shared SOURCES gpu_params_layout_test.cpp)
 target_link_libraries(gpu_params_layout_test PRIVATE nimbus_shaders)
@@ -91,6 +92,7 @@ add_dependencies(signal_test nimbus)
 nimbus_test(sequence_test GPU LAYERS io SOURCES sequence_test.cpp)
 add_dependencies(sequence_test nimbus)
 nimbus_test(light_volume_test GPU LAYERS renderer SOURCES light_volume_test.cpp)
+nimbus_test(atmosphere_test GPU LAYERS renderer SOURCES atmosphere_test.cpp)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

@@ -36,7 +36,6 @@ TEST(FrameParams, EveryKeyReachesItsNamedField) {
   s.march.min_steps = 40;
   s.march.max_steps = 100;
   s.march.max_distance_km = 70;
-  s.march.haze_km = 30;
   s.god_rays = {.enabled = true, .strength = 0.6f, .decay = 0.9f, .samples = 32};
   s.temporal.clip_sigma = 3;
   s.wind.skew_m = 321;
@@ -67,7 +66,6 @@ TEST(FrameParams, EveryKeyReachesItsNamedField) {
   EXPECT_EQ(p.march.min_steps, 40.0f);
   EXPECT_EQ(p.march.max_steps, 100.0f);
   EXPECT_EQ(p.march.max_distance_m, 70000.0f);
-  EXPECT_EQ(p.march.haze_m, 30000.0f);
   EXPECT_GT(p.march.horizon_length_m, 1.0f);
   EXPECT_LE(p.march.horizon_length_m, p.march.max_distance_m);
   EXPECT_EQ(p.god_rays.strength, 0.6f);

@@ -74,12 +74,14 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
       {"march.min_steps", [](Scene& s) -> Field { return &s.march.min_steps; }},
       {"march.max_steps", [](Scene& s) -> Field { return &s.march.max_steps; }},
       {"march.max_distance_km", [](Scene& s) -> Field { return &s.march.max_distance_km; }},
-      {"march.haze_km", [](Scene& s) -> Field { return &s.march.haze_km; }},
       {"march.jitter", [](Scene& s) -> Field { return &s.march.jitter; }},
       {"cirrus.coverage", [](Scene& s) -> Field { return &s.cirrus.coverage; }},
       {"cirrus.altitude_km", [](Scene& s) -> Field { return &s.cirrus.altitude_km; }},
       {"cirrus.period_km", [](Scene& s) -> Field { return &s.cirrus.period_km; }},
       {"sky.ground_albedo", [](Scene& s) -> Field { return &s.sky.ground_albedo; }},
+      {"sky.turbidity", [](Scene& s) -> Field { return &s.sky.turbidity; }},
+      {"sky.ozone", [](Scene& s) -> Field { return &s.sky.ozone; }},
+      {"sky.planet_radius_km", [](Scene& s) -> Field { return &s.sky.planet_radius_km; }},
       {"optimise.early_termination",
        [](Scene& s) -> Field { return &s.optimise.early_termination; }},
       {"optimise.adaptive_steps", [](Scene& s) -> Field { return &s.optimise.adaptive_steps; }},
@@ -97,6 +99,7 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
       {"god_rays.decay", [](Scene& s) -> Field { return &s.god_rays.decay; }},
       {"god_rays.samples", [](Scene& s) -> Field { return &s.god_rays.samples; }},
       {"tonemap.exposure", [](Scene& s) -> Field { return &s.tonemap.exposure; }},
+      {"tonemap.auto_exposure", [](Scene& s) -> Field { return &s.tonemap.auto_exposure; }},
   };
   return list;
 }

@@ -3,13 +3,17 @@
 #include <optional>
 
 #include "passes/accumulate_pass.h"
+#include "passes/aerial_perspective_pass.h"
+#include "passes/atmosphere_luts_pass.h"
 #include "passes/cloud_trace_pass.h"
 #include "passes/composite_pass.h"
 #include "passes/frame_params_pass.h"
 #include "passes/god_rays_pass.h"
 #include "passes/light_volume_pass.h"
 #include "passes/reprojection_pass.h"
+#include "passes/sky_irradiance_pass.h"
 #include "passes/sky_pass.h"
+#include "passes/sky_view_pass.h"
 #include "passes/tonemap_pass.h"
 #include "renderer/frame_params.h"
 
@@ -31,18 +35,26 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
       });
   frame.counters = graph.create_buffer("cloud counters", {sizeof(gpu::CloudCounters)});
   add_clear_counters_pass(graph, frame.counters);
-  ImageHandle sky = add_sky_pass(graph, params, textures, w, h);
+  // The atmosphere: LUTs baked when the sky.* keys change, then the per-frame sky view, sky light
+  // at the cloud layer and aerial perspective.
+  AtmosphereLuts luts = add_atmosphere_lut_passes(graph, make_atmosphere_params(scene));
+  ImageHandle sky_view = add_sky_view_pass(graph, params, luts);
+  ImageHandle irradiance = add_sky_irradiance_pass(graph, params, luts);
+  ImageHandle aerial = add_aerial_perspective_pass(graph, params, luts);
+  ImageHandle sky = add_sky_pass(graph, params, textures, sky_view, luts, irradiance, w, h);
   std::optional<ImageHandle> light;
   if (scene.optimise.light_volume)
     light = add_light_volume_pass(graph, params, textures, frame.counters, light_volume_size(w, h));
-  CloudTraceOutputs trace = add_cloud_trace_pass(graph, params, textures, frame.counters, light, w,
-                                                 h, temporal ? uint32_t(scene.temporal.block) : 1);
+  CloudTraceOutputs trace = add_cloud_trace_pass(graph, params, textures, frame.counters, light,
+                                                 {luts.transmittance, irradiance, aerial}, w, h,
+                                                 temporal ? uint32_t(scene.temporal.block) : 1);
   ImageHandle clouds = temporal ? add_reprojection_pass(graph, params, trace, w, h) : trace.clouds;
   ImageHandle rays = add_god_rays_pass(graph, params, clouds);
   // The god rays carry the sun's light; with the sun behind the camera the pass writes zeros.
   glm::vec3 ray_color = glm::vec3(make_frame_params(scene, w, h, 0, 0).sun.radiance);
-  ImageHandle composite = add_composite_pass(graph, sky, clouds, rays, trace.debug, textures,
-                                             settings.debug_view, ray_color);
+  ImageHandle composite =
+      add_composite_pass(graph, sky, clouds, rays, trace.debug, textures, settings.debug_view,
+                         ray_color, irradiance, scene.tonemap.auto_exposure);
   if (temporal) {
     frame.hdr = composite;
   } else {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "shared/atmosphere.h"
 #include "shared/cloud_math.h"
 
 namespace nimbus {
@@ -11,6 +12,36 @@ namespace nimbus {
 glm::vec3 compass_direction(float azimuth_deg, float elevation_deg) {
   float a = glm::radians(azimuth_deg), e = glm::radians(elevation_deg);
   return {std::cos(e) * std::sin(a), std::sin(e), -std::cos(e) * std::cos(a)};
+}
+
+gpu::AtmosphereParams make_atmosphere_params(const Scene& scene) {
+  using namespace gpu;
+  const Scene::Sky& sky = scene.sky;
+  // Turbidity is (Rayleigh + Mie optical depth) / Rayleigh optical depth at 550 nm (Preetham
+  // 1999), so the aerosols' vertical optical depth is (T - 1) times the air's.
+  const float rayleigh_depth_550 = k_rayleigh_scattering_km.y * k_rayleigh_scale_km;
+  const float mie_extinction = (sky.turbidity - 1.0f) * rayleigh_depth_550 / k_mie_scale_km;
+  AtmosphereParams a{};
+  a.rayleigh = vec4(k_rayleigh_scattering_km, k_rayleigh_scale_km);
+  a.mie = vec4(mie_extinction * k_mie_albedo, mie_extinction * (1.0f - k_mie_albedo),
+               k_mie_scale_km, k_mie_g);
+  a.ozone = vec4(k_ozone_absorption_km * sky.ozone, k_ozone_peak_km);
+  a.shape = vec4(sky.planet_radius_km, sky.planet_radius_km + k_atmosphere_height_km,
+                 sky.ground_albedo, k_ozone_half_width_km);
+  return a;
+}
+
+glm::vec3 sun_radiance_at_camera(const Scene& scene) {
+  using namespace gpu;
+  const AtmosphereParams a = make_atmosphere_params(scene);
+  const float r = a.shape.x + std::max(scene.camera.altitude_m, 1.0f) * 1e-3f;
+  const float mu = std::sin(glm::radians(scene.sun.elevation_deg));
+  // The disc (0.53 degrees) sinks below the horizon over its own width.
+  const float half_disc = std::sin(glm::radians(0.27f));
+  const float horizon = horizon_mu(r, a.shape.x);
+  const float visible = glm::smoothstep(-half_disc, half_disc, mu - horizon);
+  const glm::vec3 depth = optical_depth_to_top(a, r, std::max(mu, horizon), 256);
+  return scene.sun.intensity * glm::exp(-depth) * visible;
 }
 
 gpu::WeatherParams make_weather_params(const Scene& scene, uint32_t size) {
@@ -41,10 +72,12 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.sun.direction = sun_dir;
   // The sun's disc is 0.53 degrees across; drawn a little larger so it survives small images.
   p.sun.cos_disc_radius = std::cos(glm::radians(0.6f));
-  // Sunlight reddens with the air mass it crosses; below the horizon it fades out.
-  glm::vec3 sun = scene.sun.intensity * atmosphere_transmittance(sun_dir.y) *
-                  glm::smoothstep(-0.05f, 0.02f, sun_dir.y);
+  // Sunlight at the camera, through the same atmosphere the LUTs are baked from. The clouds
+  // and the sky take theirs from the LUTs at each point; this one colours the god rays and the
+  // cirrus.
+  glm::vec3 sun = sun_radiance_at_camera(scene);
   p.sun.radiance = sun;
+  p.atmosphere = make_atmosphere_params(scene);
   // Ambient light for the clouds from the same sky model: tops see the zenith sky, bases the
   // horizon sky and the ground's bounce.
   glm::vec3 zenith = sky_radiance(glm::vec3(0, 1, 0), sun_dir, sun, 0.76f);
@@ -93,7 +126,6 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.march.min_steps = scene.march.min_steps;
   p.march.max_steps = scene.march.max_steps;
   p.march.max_distance_m = scene.march.max_distance_km * km;
-  p.march.haze_m = scene.march.haze_km * km;
   // Reference length for adaptive steps: the shell along a horizontal ray.
   glm::vec2 horizontal =
       shell_interval(scene.camera.altitude_m, 0.0f, p.clouds.bottom_m, p.clouds.top_m);

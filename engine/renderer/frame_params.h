@@ -22,6 +22,14 @@ gpu::SceneKeys make_scene_keys(const Scene& scene);
 
 void link_previous(gpu::FrameParams& params, const gpu::FrameParams* previous);
 
+// The atmosphere of the scene's sky.* keys (Earth's defaults otherwise), in km
+// (shared/atmosphere.h).
+gpu::AtmosphereParams make_atmosphere_params(const Scene& scene);
+
+// Sunlight (scene units) reaching the camera through the atmosphere: the sun's intensity times
+// the transmittance toward it, fading as the sun's disc sinks below the horizon.
+glm::vec3 sun_radiance_at_camera(const Scene& scene);
+
 gpu::WeatherParams make_weather_params(const Scene& scene, uint32_t size);
 
 // A shader switch (a row of NIMBUS_SWITCHES): the scene switch that sets a FrameParams flag.

@@ -16,11 +16,47 @@ layout(set = 0, binding = 7) buffer Counters { CloudCounters counters; };
 layout(set = 0, binding = 8, r32f) uniform writeonly image2D depth_out;
 #ifdef NIMBUS_LIGHT_VOLUME
 layout(set = 0, binding = 9) uniform sampler3D light_volume;  // light_volume.comp
+#define NIMBUS_ATMOSPHERE_BINDING 10
+#else
+#define NIMBUS_ATMOSPHERE_BINDING 9
 #endif
+// The atmosphere (passes/cloud_trace_pass.h, CloudAtmosphere), after the light volume if any.
+layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING) uniform sampler2D transmittance_lut;
+layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING + 1) uniform sampler2D sky_irradiance;
+layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING + 2) uniform sampler3D aerial_perspective;
 
 #include "shared/sky.glsl"
 
 #include "shared/cloud_density.glsl"
+
+// Sunlight (scene units) at a point of the march: through the atmosphere above that point, so
+// clouds high up keep the sun after it has set on the ground, and redden before the ground does.
+vec3 sun_at(vec3 world, float sunlight) {
+  vec3 p = atmosphere_position(world, f.camera.position, f.camera.altitude_m, f.atmosphere);
+  float r = length(p);
+  return sunlight * sun_transmittance(transmittance_lut, f.atmosphere, r, dot(p, f.sun.direction) / r);
+}
+
+// Sky light on the cloud at relative height h: the mean radiance around the layer's bottom
+// (sky, haze and ground) rising to the sky's above its top.
+vec3 ambient_at(float h, float sunlight) {
+  vec3 bottom = texelFetch(sky_irradiance, ivec2(0, 0), 0).rgb;
+  vec3 top = texelFetch(sky_irradiance, ivec2(1, 0), 0).rgb;
+  return mix(bottom, top, h) * sunlight * f.light.ambient;
+}
+
+// Aerial perspective: the cloud (premultiplied colour, alpha) at `distance_m` seen through the
+// air in front of it, from the froxels at this pixel's uv.
+vec3 through_air(vec3 color, float alpha, vec2 uv, float distance_m, float sunlight) {
+  float w = aerial_slice_unit(distance_m, f.march.max_distance_m);
+  // Slice z's centre lies at w = (z + 0.5) / size: nearer than the first centre, fade to none.
+  float size = float(textureSize(aerial_perspective, 0).z);
+  vec4 air = textureLod(aerial_perspective, vec3(uv, w), 0.0);
+  float near = saturate(w * size * 2.0);
+  vec3 light = air.rgb * sunlight * near;
+  float t = mix(1.0, air.a, near);
+  return color * t + light * alpha;
+}
 
 // Optical depth toward the sun (sum(density * length), metres) at a point of the march: the
 // light cone, or with the light volume one trilinear fetch of the cone baked around the camera.
@@ -54,6 +90,7 @@ void main() {
 
   vec3 color = vec3(0.0);
   float transmittance = 1.0;
+  float sunlight = exposed_sunlight(sky_irradiance);
   float depth_weight = 0.0, depth_sum = 0.0, debug_density = 0.0, debug_light = 0.0;
   if (span.y > span.x) {
     float length_m = span.y - span.x;
@@ -113,8 +150,8 @@ void main() {
         energy += f.light.multiple_scattering * multiple_scattering(tau_light);
         // Bases get less in-scattered light than tops (Schneider 2017's height term).
         float vertical = pow(saturate(remap(s.h, 0.07, 0.24, 0.25, 1.0)), 0.8);
-        vec3 ambient = mix(f.sky.ambient_bottom, f.sky.ambient_top, s.h) * f.light.ambient;
-        vec3 radiance = (f.sun.radiance * energy * vertical + ambient) / absorb;
+        vec3 ambient = ambient_at(s.h, sunlight);
+        vec3 radiance = (sun_at(world, sunlight) * energy * vertical + ambient) / absorb;
         float step_transmittance = exp(-sigma_t * dt);
         color += transmittance * radiance * (1.0 - step_transmittance);
         depth_sum += transmittance * (1.0 - step_transmittance) * t;
@@ -130,13 +167,16 @@ void main() {
     }
   }
 
-  // Aerial perspective: distant clouds fade into the sky behind them.
+  // Early termination leaves up to 1% of the background: a cloud that opaque hides it all (else
+  // the sun's disc, thousands of times the sky, shines through an overcast as a white dot).
+  if (transmittance < 0.01) transmittance = 0.0;
+  // Aerial perspective: distant clouds fade into the air in front of them.
   float alpha = 1.0 - transmittance;
   float distance_m = 0.0;
   if (depth_weight > 0.0) {
     distance_m = depth_sum / depth_weight;
-    float haze = 1.0 - exp(-distance_m / f.march.haze_m);
-    color = mix(color, sky_without_sun(dir) * alpha, haze);
+    color = through_air(color, alpha, (vec2(pixel) + 0.5) / vec2(f.width, f.height), distance_m,
+                        sunlight);
   }
   imageStore(cloud_out, ivec2(cell), vec4(color, alpha));
   imageStore(depth_out, ivec2(cell), vec4(distance_m));

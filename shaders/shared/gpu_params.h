@@ -293,7 +293,7 @@ NIMBUS_BLOCK(MarchBlock) {
   float max_steps;         // steps of the longest (horizon) rays
   float horizon_length_m;  // shell length along a horizontal ray: adaptive steps' reference
   float max_distance_m;    // rays stop marching after this distance
-  float haze_m;            // distance at which clouds fade 63% into the sky
+  float pad2;
   float jitter;            // this frame's ray-start offset in steps, [0, 1)
   float pad0;
   float pad1;
@@ -303,7 +303,7 @@ NIMBUS_OFFSET(MarchBlock, min_steps, 0)
 NIMBUS_OFFSET(MarchBlock, max_steps, 4)
 NIMBUS_OFFSET(MarchBlock, horizon_length_m, 8)
 NIMBUS_OFFSET(MarchBlock, max_distance_m, 12)
-NIMBUS_OFFSET(MarchBlock, haze_m, 16)
+NIMBUS_OFFSET(MarchBlock, pad2, 16)
 NIMBUS_OFFSET(MarchBlock, jitter, 20)
 NIMBUS_OFFSET(MarchBlock, pad0, 24)
 NIMBUS_OFFSET(MarchBlock, pad1, 28)
@@ -347,6 +347,20 @@ NIMBUS_OFFSET(GodRaysBlock, visible, 12)
 NIMBUS_OFFSET(GodRaysBlock, sun_uv, 16)
 NIMBUS_OFFSET(GodRaysBlock, pad0, 24)
 NIMBUS_OFFSET(GodRaysBlock, pad1, 28)
+
+// The atmosphere (shared/atmosphere.h): push constants of the LUT bakes and a block of
+// FrameParams. Units km and 1/km; derived from the sky.* keys in renderer/frame_params.cpp.
+struct AtmosphereParams {
+  vec4 rayleigh;  // xyz: Rayleigh scattering at the ground (1/km); w: scale height (km)
+  vec4 mie;       // x: Mie scattering, y: Mie absorption at the ground (1/km); z: scale height (km); w: phase g
+  vec4 ozone;     // xyz: ozone absorption at the layer's peak (1/km); w: peak altitude (km)
+  vec4 shape;     // x: planet radius, y: atmosphere top radius (km); z: ground albedo; w: ozone half-width (km)
+};
+NIMBUS_SIZE(AtmosphereParams, 64)
+NIMBUS_OFFSET(AtmosphereParams, rayleigh, 0)
+NIMBUS_OFFSET(AtmosphereParams, mie, 16)
+NIMBUS_OFFSET(AtmosphereParams, ozone, 32)
+NIMBUS_OFFSET(AtmosphereParams, shape, 48)
 
 // Every Number, Integer and Switch scene key as the scene file has it (a switch as 0 or 1), under
 // its flattened name: `clouds.coverage` is `keys.clouds_coverage`, `time_s` is `keys.time_s`.
@@ -395,9 +409,10 @@ struct FrameParams {
   uint pad0;
   uint pad1;
   uint pad2;
+  AtmosphereParams atmosphere;
   SceneKeys keys;  // last, so adding a key moves no other field
 };
-NIMBUS_SIZE(FrameParams, 480 + sizeof(SceneKeys))
+NIMBUS_SIZE(FrameParams, 544 + sizeof(SceneKeys))
 NIMBUS_OFFSET(FrameParams, camera, 0)
 NIMBUS_OFFSET(FrameParams, prev_camera, 64)
 NIMBUS_OFFSET(FrameParams, sun, 128)
@@ -419,7 +434,8 @@ NIMBUS_OFFSET(FrameParams, frame, 464)
 NIMBUS_OFFSET(FrameParams, pad0, 468)
 NIMBUS_OFFSET(FrameParams, pad1, 472)
 NIMBUS_OFFSET(FrameParams, pad2, 476)
-NIMBUS_OFFSET(FrameParams, keys, 480)
+NIMBUS_OFFSET(FrameParams, atmosphere, 480)
+NIMBUS_OFFSET(FrameParams, keys, 544)
 
 // Work counted by the cloud pass (storage buffer), to check what each optimisation saves.
 struct CloudCounters {
@@ -436,7 +452,7 @@ NIMBUS_SIZE(CloudCounters, 32)
 
 // composite.comp
 struct CompositeParams {
-  vec4 god_ray_color;  // rgb: sunlight the rays carry; w: unused
+  vec4 god_ray_color;  // rgb: sunlight the rays carry; w: 1 auto-exposure on, 0 off
   uint width;
   uint height;
   uint debug_view;

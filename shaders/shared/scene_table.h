@@ -86,7 +86,6 @@
   X(march, min_steps, Integer, "min steps", "", 4, 512, 48, "steps of the shortest (zenith) rays") \
   X(march, max_steps, Integer, "max steps", "", 8, 1024, 128, "steps of the longest (horizon) rays") \
   X(march, max_distance_km, Number, "max distance", "km", 5, 400, 60, "rays stop marching after this distance") \
-  X(march, haze_km, Number, "haze distance", "km", 1, 1000, 45, "distance at which clouds fade 63% into the sky") \
   X(march, jitter, Switch, "jitter", "on/off", 0, 1, true, "Halton-jitter the ray start per frame")
 
 #define NIMBUS_SCENE_KEYS_cirrus(X) \
@@ -95,7 +94,10 @@
   X(cirrus, period_km, Number, "period", "km", 2, 200, 25, "tile size of the cirrus texture")
 
 #define NIMBUS_SCENE_KEYS_sky(X) \
-  X(sky, ground_albedo, Number, "ground albedo", "", 0, 1, 0.035, "brightness of the ground/ocean below the horizon")
+  X(sky, ground_albedo, Number, "ground albedo", "", 0, 1, 0.035, "brightness of the ground/ocean below the horizon (also lights the sky from below)") \
+  X(sky, turbidity, Number, "turbidity", "", 1, 10, 1.6, "haze: 1 pure air, 1.6 clear (about 70 km visibility), 3 hazy, 10 thick haze; sets the aerosols (Mie)") \
+  X(sky, ozone, Number, "ozone", "x", 0, 3, 1, "ozone relative to Earth's (keeps the twilight zenith blue)") \
+  X(sky, planet_radius_km, Number, "planet radius", "km", 6000, 6800, 6371, "radius of the planet under the atmosphere (Earth-like range: the cloud shell keeps Earth's)")
 
 // The thesis's optimisations [7.1-7.4]; shared/gpu_params.h (NIMBUS_SWITCHES) maps each to its
 // shader flag and its benchmark row.
@@ -120,7 +122,8 @@
   X(god_rays, samples, Integer, "samples", "", 4, 128, 48, "samples per pixel toward the sun")
 
 #define NIMBUS_SCENE_KEYS_tonemap(X) \
-  X(tonemap, exposure, Number, "exposure", "x", 0.01, 100, 1, "linear exposure before the filmic curve")
+  X(tonemap, exposure, Number, "exposure", "x", 0.01, 100, 1, "linear exposure before the filmic curve") \
+  X(tonemap, auto_exposure, Switch, "auto exposure", "on/off", 0, 1, true, "brighten twilight skies (darker than with the sun ~6 degrees up) as a camera would, up to x1000")
 
 // The groups in documentation order: GROUP(group, StructName, "panel title") is the member
 // Scene::group of type Scene::StructName with the rows of NIMBUS_SCENE_KEYS_group; TOP(group,
