@@ -22,6 +22,13 @@ for view in weather density steps light-density; do
     --out "$out/debug-$view.png"
 done
 
+# The atmosphere: a time-of-day strip of one view, twilight, overcast (scene files beside them);
+# 4 frames, every pixel traced once, to keep the nine renders affordable on a CPU.
+for scene in docs/gallery/atmosphere/*.json; do
+  "$nimbus" render --noise "$noise" --scene "$scene" --width 1280 --height 720 --frames 4 \
+    --out "docs/gallery/atmosphere/$(basename "$scene" .json).png"
+done
+
 # Moving camera: the default scene panning 1 degree a frame while the wind blows.
 cat > "$noise/pan.json" <<'JSON'
 { "camera": { "pitch_deg": 10, "yaw_deg": -20 }, "sun": { "elevation_deg": 30, "azimuth_deg": 200 },

@@ -87,8 +87,13 @@ TEST(PassTimer, SecondProfileOfARendererTimesNoBake) {
   EXPECT_TRUE(has(first, "weather map"));
   EXPECT_FALSE(has(second, "bake base noise"));
   EXPECT_FALSE(has(second, "weather map"));
+  EXPECT_TRUE(has(first, "transmittance lut"));
+  EXPECT_FALSE(has(second, "transmittance lut"));
+  EXPECT_FALSE(has(second, "multiscatter lut"));
   EXPECT_TRUE(has(second, "cloud trace (quarter)"));
-  EXPECT_EQ(first.size(), second.size() + 16);  // 3 bakes, 7 + 5 mip levels, 1 weather map
+  EXPECT_TRUE(has(second, "sky view lut"));  // per frame: it follows the sun and the camera
+  // 3 bakes, 7 + 5 mip levels, 1 weather map, 2 atmosphere LUTs
+  EXPECT_EQ(first.size(), second.size() + 18);
 }
 
 int run(const std::string& args, std::string* output = nullptr) {

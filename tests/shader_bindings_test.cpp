@@ -56,7 +56,8 @@ TEST(ShaderBindings, ReflectionGivesBindingsTypesAndPushConstantSizes) {
   ShaderInterface clouds = parse_reflection(shaders::reflection("clouds"));
   const DescriptorType U = DescriptorType::UniformBuffer, T = DescriptorType::SampledImage,
                        I = DescriptorType::StorageImage, B = DescriptorType::StorageBuffer;
-  const std::vector<DescriptorType> want = {U, T, T, T, T, I, I, B, I};
+  // ..., then the atmosphere's transmittance LUT, sky irradiance and aerial perspective.
+  const std::vector<DescriptorType> want = {U, T, T, T, T, I, I, B, I, T, T, T};
   ASSERT_EQ(clouds.bindings.size(), want.size());
   for (uint32_t i = 0; i < want.size(); ++i) {
     EXPECT_EQ(clouds.bindings[i].set, 0u);
@@ -76,6 +77,8 @@ TEST(ShaderBindings, ReflectionGivesBindingsTypesAndPushConstantSizes) {
   EXPECT_TRUE(parse_reflection(shaders::reflection("downsample_3d")).bindings[0].readonly);
   EXPECT_EQ(parse_reflection(shaders::reflection("fetch_probe")).push_constant_bytes,
             sizeof(gpu::FetchProbeParams));
+  EXPECT_EQ(parse_reflection(shaders::reflection("atmosphere_transmittance")).push_constant_bytes,
+            sizeof(gpu::AtmosphereParams));
 }
 
 // What the real shaders do not use: see tests/shaders/test_reflection.comp.
