@@ -30,17 +30,6 @@ std::string quoted(const fs::path& p) {
   return "'" + p.string() + "'";
 }
 
-// run_command, again when xvfb-run failed to remove its temporary folder afterwards: it then
-// exits 5 whatever the command did (seen with several X servers starting at once).
-CommandResult run(const std::string& command) {
-  CommandResult r;
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    r = run_command(command);
-    if (r.output.find("xvfb-run: error: problem while cleaning up") == std::string::npos) break;
-  }
-  return r;
-}
-
 // How many allocations, submits and writes `args` makes (NIMBUS_FAULT=count).
 struct SiteCounts {
   uint64_t allocations = 0, submits = 0, writes = 0;
@@ -57,7 +46,7 @@ std::string nimbus_in_xvfb(const std::string& args) {
 }
 
 SiteCounts count_sites(const std::string& command) {
-  CommandResult r = run("NIMBUS_FAULT=count " + command);
+  CommandResult r = run_command_retrying_xvfb("NIMBUS_FAULT=count " + command);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   SiteCounts c;
   const auto at = r.output.find("nimbus: fault sites: ");
@@ -102,7 +91,7 @@ std::map<std::string, std::string> expect_clean_failure(const std::string& fault
                                                         const std::string& message,
                                                         const fs::path& dir) {
   const auto before = folder_contents(dir);
-  CommandResult r = run("NIMBUS_FAULT=" + fault + " " + command);
+  CommandResult r = run_command_retrying_xvfb("NIMBUS_FAULT=" + fault + " " + command);
   const std::string where = "NIMBUS_FAULT=" + fault + " " + command + "\n" + r.output;
   EXPECT_EQ(r.exit_code, 1) << where;
   std::istringstream lines(r.output);

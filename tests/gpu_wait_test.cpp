@@ -46,17 +46,17 @@ TEST(GpuWait, NoteNamesTheWorkAndTheTime) {
             "NIMBUS_GPU_TIMEOUT_S sets one)");
 }
 
-std::string nimbus_command(const std::string& env, const std::string& args) {
-  return env + " " + std::string(NIMBUS_BINARY) + " " + args;
+// A small two-frame render to `out` with NIMBUS_GPU_TIMEOUT_S=`limit`.
+CommandResult render_with_limit(const std::string& limit, const fs::path& out) {
+  return run_command("NIMBUS_GPU_TIMEOUT_S=" + limit + " " + std::string(NIMBUS_BINARY) +
+                     " render --width 64 --height 36 --frames 2 --out '" + out.string() + "'");
 }
 
 TEST(GpuWait, ALimitThatIsSetIsKept) {
   const fs::path dir = fresh_test_folder("gpu_wait");
   const fs::path out = dir / "frame.png";
   // The noise bake alone takes longer than a millisecond on any device.
-  CommandResult r = run_command(
-      nimbus_command("NIMBUS_GPU_TIMEOUT_S=0.001",
-                     "render --width 64 --height 36 --frames 2 --out '" + out.string() + "'"));
+  CommandResult r = render_with_limit("0.001", out);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("nimbus: the GPU did not finish frame 0 within NIMBUS_GPU_TIMEOUT_S="
                           "0.001 s"),
@@ -69,9 +69,7 @@ TEST(GpuWait, ALimitThatIsSetIsKept) {
 TEST(GpuWait, AGenerousLimitLetsTheFrameRender) {
   const fs::path dir = fresh_test_folder("gpu_wait");
   const fs::path out = dir / "frame.png";
-  CommandResult r = run_command(
-      nimbus_command("NIMBUS_GPU_TIMEOUT_S=600",
-                     "render --width 64 --height 36 --frames 2 --out '" + out.string() + "'"));
+  CommandResult r = render_with_limit("600", out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out));
 }
@@ -79,8 +77,8 @@ TEST(GpuWait, AGenerousLimitLetsTheFrameRender) {
 TEST(GpuWait, ABadValueIsRefusedBeforeGpuWork) {
   const fs::path dir = fresh_test_folder("gpu_wait");
   const fs::path out = dir / "frame.png";
-  CommandResult r = run_command(
-      nimbus_command("NIMBUS_GPU_TIMEOUT_S=soon", "render --out '" + out.string() + "'"));
+  // Refused before the device: the size does not matter.
+  CommandResult r = render_with_limit("soon", out);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(r.output,
             "nimbus: NIMBUS_GPU_TIMEOUT_S='soon' is not a time limit: give seconds, more than 0 "

@@ -31,3 +31,14 @@ inline CommandResult run_command(const std::string& command, bool merge_stderr =
 inline CommandResult run_nimbus(const std::string& args, bool merge_stderr = true) {
   return run_command(std::string(NIMBUS_BINARY) + " " + args, merge_stderr);
 }
+
+// run_command, again when xvfb-run failed to remove its temporary folder afterwards: it then
+// exits 5 whatever the command did (seen with several X servers starting at once).
+inline CommandResult run_command_retrying_xvfb(const std::string& command) {
+  CommandResult r;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    r = run_command(command);
+    if (r.output.find("xvfb-run: error: problem while cleaning up") == std::string::npos) break;
+  }
+  return r;
+}

@@ -41,17 +41,6 @@ uint32_t soak_frames(uint32_t short_default) {
 // would read as growth; a small one keeps use-after-free detection and the samples honest.
 const std::string k_asan_quarantine = "ASAN_OPTIONS=quarantine_size_mb=16 ";
 
-// run_command, again when xvfb-run failed to remove its temporary folder afterwards: it then
-// exits 5 whatever the command did (seen with several X servers starting at once).
-CommandResult run(const std::string& command) {
-  CommandResult r;
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    r = run_command(command);
-    if (r.output.find("xvfb-run: error: problem while cleaning up") == std::string::npos) break;
-  }
-  return r;
-}
-
 // The numbers after `label` on the output line that starts with it.
 std::vector<uint64_t> numbers_after(const std::string& output, const std::string& label) {
   std::vector<uint64_t> out;
@@ -87,10 +76,10 @@ void soak_demo(const std::string& settings, uint32_t frames) {
   if (std::system("command -v xvfb-run > /dev/null") != 0)
     GTEST_SKIP() << "xvfb-run is not installed (cmake/install-deps.sh installs it)";
   const auto start = std::chrono::steady_clock::now();
-  CommandResult r =
-      run(k_asan_quarantine + "xvfb-run -a -s '-screen 0 640x480x24' " + NIMBUS_BINARY +
-          " demo --validation --width 96 --height 64 " + "--present immediate --soak 7 --frames " +
-          std::to_string(frames) + settings);
+  CommandResult r = run_command_retrying_xvfb(
+      k_asan_quarantine + "xvfb-run -a -s '-screen 0 640x480x24' " + NIMBUS_BINARY +
+      " demo --validation --width 96 --height 64 " + "--present immediate --soak 7 --frames " +
+      std::to_string(frames) + settings);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.exit_code, 0) << r.output;
