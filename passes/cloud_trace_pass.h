@@ -39,8 +39,7 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
                                               std::optional<ImageHandle> light_volume,
                                               const CloudAtmosphere& atmosphere, uint32_t width,
                                               uint32_t height, uint32_t block) {
-  const uint32_t scale = block;
-  const uint32_t w = (width + scale - 1) / scale, h = (height + scale - 1) / scale;
+  const uint32_t w = (width + block - 1) / block, h = (height + block - 1) / block;
   const ImageDesc desc{.width = w, .height = h, .format = VK_FORMAT_R16G16B16A16_SFLOAT};
   const std::string suffix = block == 1 ? "" : block == 2 ? " (quarter)" : " (1/16)";
   CloudTraceOutputs out{

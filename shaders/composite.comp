@@ -2,7 +2,7 @@
 // Composite: full-resolution clouds (premultiplied) over the sky, plus god rays, in linear HDR.
 // In a debug view, the view's picture instead, in [0, 1] (the tonemap pass then only
 // sRGB-encodes it).   [3.2.2, 6.2.3]
-#include "shared/atmosphere.h"
+#include "shared/atmosphere.glsl"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
 layout(set = 0, binding = 0) uniform sampler2D sky;
@@ -24,9 +24,7 @@ vec3 heat(float x) {
 
 // The auto-exposure's gain (shared/atmosphere.h) when god_ray_color.w says it is on.
 float god_ray_gain() {
-  if (p.god_ray_color.w == 0.0) return 1.0;
-  vec3 sky_light = texelFetch(sky_irradiance, ivec2(1, 0), 0).rgb;
-  return auto_exposure_gain(dot(sky_light, vec3(0.2126, 0.7152, 0.0722)));
+  return p.god_ray_color.w == 0.0 ? 1.0 : sky_exposure_gain(sky_irradiance);
 }
 
 void main() {

@@ -291,10 +291,10 @@ int run_bench(const BenchOptions& options) {
   }
   md << "| transient memory, aliased |";
   for (const ProfileResult& r : by_resolution)
-    md << " " << fmt("%.2f", r.transient_bytes / 1048576.0) << " MiB |";
+    md << " " << fmt("%.2f", r.memory.transient / 1048576.0) << " MiB |";
   md << "\n| transient memory, not aliased |";
   for (const ProfileResult& r : by_resolution)
-    md << " " << fmt("%.2f", r.transient_bytes_unaliased / 1048576.0) << " MiB |";
+    md << " " << fmt("%.2f", r.memory.transient_unaliased / 1048576.0) << " MiB |";
   md << "\n";
   std::vector<MemoryFigures> memory;
   for (const ProfileResult& r : by_resolution) memory.push_back(r.memory);

@@ -271,14 +271,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "nimbus: %s\n", error.c_str());
     return k_exit_bad_input;
   }
-  try {
-    gpu_wait_policy();  // NIMBUS_GPU_TIMEOUT_S, refused before any GPU work
-  } catch (const EnvSwitchError& e) {
-    std::fprintf(stderr, "nimbus: %s\n", e.what());
-    return k_exit_bad_input;
-  }
   install_signal_cleanup();  // SIGINT, SIGTERM: remove temporaries, exit 130 / 143
   try {
+    gpu_wait_policy();  // NIMBUS_GPU_TIMEOUT_S, read (and refused) before any GPU work
     if (render_cmd->parsed()) return run_render(render);
     if (bake_cmd->parsed()) return run_bake_noise(bake);
     if (demo_cmd->parsed()) return run_demo(demo);
@@ -293,7 +288,7 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "nimbus: %s\n", e.what());
     return k_exit_bad_input;
-  } catch (const EnvSwitchError& e) {  // NIMBUS_VALIDATION=maybe
+  } catch (const EnvSwitchError& e) {  // NIMBUS_VALIDATION=maybe, NIMBUS_GPU_TIMEOUT_S=soon
     std::fprintf(stderr, "nimbus: %s\n", e.what());
     return k_exit_bad_input;
   } catch (const std::exception& e) {

@@ -51,7 +51,7 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   ImageHandle clouds = temporal ? add_reprojection_pass(graph, params, trace, w, h) : trace.clouds;
   ImageHandle rays = add_god_rays_pass(graph, params, clouds);
   // The god rays carry the sun's light; with the sun behind the camera the pass writes zeros.
-  glm::vec3 ray_color = glm::vec3(make_frame_params(scene, w, h, 0, 0).sun.radiance);
+  glm::vec3 ray_color = sun_radiance_at_camera(scene);
   ImageHandle composite =
       add_composite_pass(graph, sky, clouds, rays, trace.debug, textures, settings.debug_view,
                          ray_color, irradiance, scene.tonemap.auto_exposure);

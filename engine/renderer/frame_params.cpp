@@ -72,24 +72,11 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.sun.direction = sun_dir;
   // The sun's disc is 0.53 degrees across; drawn a little larger so it survives small images.
   p.sun.cos_disc_radius = std::cos(glm::radians(0.6f));
-  // Sunlight at the camera, through the same atmosphere the LUTs are baked from. The clouds
-  // and the sky take theirs from the LUTs at each point; this one colours the god rays and the
-  // cirrus.
-  glm::vec3 sun = sun_radiance_at_camera(scene);
-  p.sun.radiance = sun;
+  // Sunlight at the camera, through the same atmosphere the LUTs are baked from. The clouds,
+  // the sky and the cirrus take theirs from the LUTs at each point; this one colours the god
+  // rays.
+  p.sun.radiance = sun_radiance_at_camera(scene);
   p.atmosphere = make_atmosphere_params(scene);
-  // Ambient light for the clouds from the same sky model: tops see the zenith sky, bases the
-  // horizon sky and the ground's bounce.
-  glm::vec3 zenith = sky_radiance(glm::vec3(0, 1, 0), sun_dir, sun, 0.76f);
-  glm::vec3 horizon(0);
-  for (int i = 0; i < 8; ++i)
-    horizon += sky_radiance(compass_direction(45.0f * float(i), 5.0f), sun_dir, sun, 0.76f) / 8.0f;
-  glm::vec3 ground =
-      glm::vec3(scene.sky.ground_albedo) * (sun * std::max(sun_dir.y, 0.0f) / k_pi + zenith);
-  p.sky.ambient_top = zenith * 0.6f + horizon * 0.4f;
-  p.sky.ambient_bottom = horizon * 0.5f + ground * 0.5f;
-  // Ground/ocean: a bluish grey, scaled by the albedo.
-  p.sky.ground = glm::vec3(scene.sky.ground_albedo) * glm::vec3(0.55f, 0.7f, 0.85f);
 
   p.clouds.bottom_m = scene.clouds.bottom_km * km;
   p.clouds.top_m = scene.clouds.top_km * km;

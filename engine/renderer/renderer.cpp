@@ -93,8 +93,6 @@ RenderResult Renderer::execute(const RenderRequest& request, const ProgressFn& p
   runner_.build(std::move(a.graph), std::move(a.buffers),
                 {.aliasing = request.aliasing, .timing = profile != nullptr});
   if (profile) {
-    profile->transient_bytes = runner_.gpu().plan().transient_bytes;
-    profile->transient_bytes_unaliased = runner_.gpu().plan().transient_bytes_unaliased;
     profile->memory = graph_memory(runner_.gpu());
     profile->device = context_.device_name();
     profile->driver = context_.driver_info();

@@ -23,12 +23,10 @@ struct MemoryFigures {
 };
 
 struct ProfileResult {
-  std::vector<FrameTiming> frames;   // the measured frames (after warm-up), GPU and CPU per pass
-  std::vector<double> wall_ms;       // per measured frame: submission to fence, on the host
-  gpu::CloudCounters counters{};     // work of the last frame's cloud pass
-  VkDeviceSize transient_bytes = 0;  // transient image memory with aliasing
-  VkDeviceSize transient_bytes_unaliased = 0;  // ... and without
-  MemoryFigures memory;                        // every kind of memory the frame's graph holds
+  std::vector<FrameTiming> frames;  // the measured frames (after warm-up), GPU and CPU per pass
+  std::vector<double> wall_ms;      // per measured frame: submission to fence, on the host
+  gpu::CloudCounters counters{};    // work of the last frame's cloud pass
+  MemoryFigures memory;             // every kind of memory the frame's graph holds
   std::string device, driver;
 };
 

@@ -6,6 +6,13 @@
 #define NIMBUS_ATMOSPHERE_GLSL
 #include "shared/atmosphere.h"
 
+// The auto-exposure's gain for this frame (atmosphere.h's auto_exposure_gain), from the sky light
+// above the clouds: texel 1 of the 2x1 sky irradiance.
+float sky_exposure_gain(sampler2D sky_irradiance) {
+  vec3 sky = texelFetch(sky_irradiance, ivec2(1, 0), 0).rgb;
+  return auto_exposure_gain(dot(sky, vec3(0.2126, 0.7152, 0.0722)));
+}
+
 // Transmittance from radius r toward mu, to space; 0 below the horizon.
 vec3 transmittance_lookup(sampler2D lut, AtmosphereParams a, float r, float mu) {
   vec2 size = vec2(textureSize(lut, 0));

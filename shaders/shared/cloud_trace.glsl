@@ -38,10 +38,9 @@ vec3 sun_at(vec3 world, float sunlight) {
 }
 
 // Sky light on the cloud at relative height h: the mean radiance around the layer's bottom
-// (sky, haze and ground) rising to the sky's above its top.
-vec3 ambient_at(float h, float sunlight) {
-  vec3 bottom = texelFetch(sky_irradiance, ivec2(0, 0), 0).rgb;
-  vec3 top = texelFetch(sky_irradiance, ivec2(1, 0), 0).rgb;
+// (sky, haze and ground; texel 0 of the sky irradiance) rising to the sky's above its top
+// (texel 1). The march fetches both once per ray, not once per step.
+vec3 ambient_at(vec3 bottom, vec3 top, float h, float sunlight) {
   return mix(bottom, top, h) * sunlight * f.light.ambient;
 }
 
@@ -112,6 +111,8 @@ void main() {
     bool in_cloud = !enabled(NIMBUS_OPT_EMPTY_SPACE_SKIPPING);
     int empty_run = 0;
     int guard = int(steps) * 2 + 8;
+    vec3 ambient_bottom = texelFetch(sky_irradiance, ivec2(0, 0), 0).rgb;
+    vec3 ambient_top = texelFetch(sky_irradiance, ivec2(1, 0), 0).rgb;
 
     while (t < span.y && guard-- > 0) {
       ++n_steps;
@@ -134,15 +135,13 @@ void main() {
       }
       float density = density_from_base(s, base, 0.0);
       bool light_here = density > 0.0 || !enabled(NIMBUS_OPT_CHEAP_LIGHTING);
+      // Precipitation absorbs more: rain clouds are darker.   [5.6]
+      float absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
       float tau_light = 0.0;
-      if (light_here)
-        tau_light =
-            light_depth(world, s.h) * sigma * (1.0 + s.weather.g * f.light.precipitation_absorption);
+      if (light_here) tau_light = light_depth(world, s.h) * sigma * absorb;
       if (density > 0.0) {
         empty_run = 0;
         float sigma_t = sigma * density;
-        // Precipitation absorbs more: rain clouds are darker.   [5.6]
-        float absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
         float energy =
             light_attenuation(tau_light, cos_theta) * powder(tau_light, f.light.powder) * phase;
         // Light scattered many times inside the cloud comes out nearly isotropically; without it a
@@ -150,7 +149,7 @@ void main() {
         energy += f.light.multiple_scattering * multiple_scattering(tau_light);
         // Bases get less in-scattered light than tops (Schneider 2017's height term).
         float vertical = pow(saturate(remap(s.h, 0.07, 0.24, 0.25, 1.0)), 0.8);
-        vec3 ambient = ambient_at(s.h, sunlight);
+        vec3 ambient = ambient_at(ambient_bottom, ambient_top, s.h, sunlight);
         vec3 radiance = (sun_at(world, sunlight) * energy * vertical + ambient) / absorb;
         float step_transmittance = exp(-sigma_t * dt);
         color += transmittance * radiance * (1.0 - step_transmittance);

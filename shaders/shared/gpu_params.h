@@ -84,12 +84,15 @@ using uint = uint32_t;
 
 // Workgroup size of every 2D image pass.
 #define NIMBUS_TILE 8
-// The cloud trace's workgroup (a define, so a build can try another: -DNIMBUS_TRACE_GROUP_X=..).
+// The cloud trace's workgroup (defines, so a build can try another: -DNIMBUS_TRACE_GROUP_X=..,
+// -DNIMBUS_TRACE_GROUP_Y=.., each on its own).
 // Measured on lavapipe at 640x360 (CPU ms/frame, docs/benchmarks.md): 8x8, 16x8, 32x4 and 16x4
 // within 4% of each other; 4x16 2x and 2x32 3.5x slower (lavapipe's 8-wide SIMD rows half or
 // quarter full).
 #ifndef NIMBUS_TRACE_GROUP_X
 #define NIMBUS_TRACE_GROUP_X 8
+#endif
+#ifndef NIMBUS_TRACE_GROUP_Y
 #define NIMBUS_TRACE_GROUP_Y 8
 #endif
 
@@ -173,23 +176,6 @@ NIMBUS_OFFSET(SunBlock, direction, 0)
 NIMBUS_OFFSET(SunBlock, cos_disc_radius, 12)
 NIMBUS_OFFSET(SunBlock, radiance, 16)
 NIMBUS_OFFSET(SunBlock, pad0, 28)
-
-// Sky light from the same sky model, and the ground below the horizon.
-NIMBUS_BLOCK(SkyBlock) {
-  vec3 ambient_top;  // sky light on cloud tops (zenith sky)
-  float pad0;
-  vec3 ambient_bottom;  // light on cloud bases (horizon sky and ground bounce)
-  float pad1;
-  vec3 ground;  // ground / ocean albedo per channel
-  float pad2;
-};
-NIMBUS_SIZE(SkyBlock, 48)
-NIMBUS_OFFSET(SkyBlock, ambient_top, 0)
-NIMBUS_OFFSET(SkyBlock, pad0, 12)
-NIMBUS_OFFSET(SkyBlock, ambient_bottom, 16)
-NIMBUS_OFFSET(SkyBlock, pad1, 28)
-NIMBUS_OFFSET(SkyBlock, ground, 32)
-NIMBUS_OFFSET(SkyBlock, pad2, 44)
 
 // The cloud layer.   [5.1-5.5]
 NIMBUS_BLOCK(CloudBlock) {
@@ -391,7 +377,6 @@ struct FrameParams {
   CameraBlock camera;
   CameraBlock prev_camera;  // kept from when the previous frame was rendered, for reprojection
   SunBlock sun;
-  SkyBlock sky;
   CloudBlock clouds;
   WindBlock wind;
   NoiseBlock noise;
@@ -412,30 +397,29 @@ struct FrameParams {
   AtmosphereParams atmosphere;
   SceneKeys keys;  // last, so adding a key moves no other field
 };
-NIMBUS_SIZE(FrameParams, 544 + sizeof(SceneKeys))
+NIMBUS_SIZE(FrameParams, 496 + sizeof(SceneKeys))
 NIMBUS_OFFSET(FrameParams, camera, 0)
 NIMBUS_OFFSET(FrameParams, prev_camera, 64)
 NIMBUS_OFFSET(FrameParams, sun, 128)
-NIMBUS_OFFSET(FrameParams, sky, 160)
-NIMBUS_OFFSET(FrameParams, clouds, 208)
-NIMBUS_OFFSET(FrameParams, wind, 240)
-NIMBUS_OFFSET(FrameParams, noise, 272)
-NIMBUS_OFFSET(FrameParams, weather, 288)
-NIMBUS_OFFSET(FrameParams, cirrus, 304)
-NIMBUS_OFFSET(FrameParams, light, 320)
-NIMBUS_OFFSET(FrameParams, march, 352)
-NIMBUS_OFFSET(FrameParams, temporal, 384)
-NIMBUS_OFFSET(FrameParams, god_rays, 416)
-NIMBUS_OFFSET(FrameParams, flags, 448)
-NIMBUS_OFFSET(FrameParams, debug_view, 452)
-NIMBUS_OFFSET(FrameParams, width, 456)
-NIMBUS_OFFSET(FrameParams, height, 460)
-NIMBUS_OFFSET(FrameParams, frame, 464)
-NIMBUS_OFFSET(FrameParams, pad0, 468)
-NIMBUS_OFFSET(FrameParams, pad1, 472)
-NIMBUS_OFFSET(FrameParams, pad2, 476)
-NIMBUS_OFFSET(FrameParams, atmosphere, 480)
-NIMBUS_OFFSET(FrameParams, keys, 544)
+NIMBUS_OFFSET(FrameParams, clouds, 160)
+NIMBUS_OFFSET(FrameParams, wind, 192)
+NIMBUS_OFFSET(FrameParams, noise, 224)
+NIMBUS_OFFSET(FrameParams, weather, 240)
+NIMBUS_OFFSET(FrameParams, cirrus, 256)
+NIMBUS_OFFSET(FrameParams, light, 272)
+NIMBUS_OFFSET(FrameParams, march, 304)
+NIMBUS_OFFSET(FrameParams, temporal, 336)
+NIMBUS_OFFSET(FrameParams, god_rays, 368)
+NIMBUS_OFFSET(FrameParams, flags, 400)
+NIMBUS_OFFSET(FrameParams, debug_view, 404)
+NIMBUS_OFFSET(FrameParams, width, 408)
+NIMBUS_OFFSET(FrameParams, height, 412)
+NIMBUS_OFFSET(FrameParams, frame, 416)
+NIMBUS_OFFSET(FrameParams, pad0, 420)
+NIMBUS_OFFSET(FrameParams, pad1, 424)
+NIMBUS_OFFSET(FrameParams, pad2, 428)
+NIMBUS_OFFSET(FrameParams, atmosphere, 432)
+NIMBUS_OFFSET(FrameParams, keys, 496)
 
 // Work counted by the cloud pass (storage buffer), to check what each optimisation saves.
 struct CloudCounters {

@@ -17,8 +17,7 @@ vec3 camera_ray(vec2 pixel, vec2 size) {
 // sky irradiance). Everything the sun lights scales with it, before any 16-bit image holds it.
 float exposed_sunlight(sampler2D sky_irradiance) {
   if (f.keys.tonemap_auto_exposure == 0.0) return f.keys.sun_intensity;
-  vec3 sky = texelFetch(sky_irradiance, ivec2(1, 0), 0).rgb;
-  return f.keys.sun_intensity * auto_exposure_gain(dot(sky, vec3(0.2126, 0.7152, 0.0722)));
+  return f.keys.sun_intensity * sky_exposure_gain(sky_irradiance);
 }
 
 // The camera's radius in the atmosphere's frame (km).
