@@ -179,8 +179,8 @@ TEST(CompareCommand, BadInputExitsTwoWithOneLineNamingIt) {
       {a + " " + (dir / "small.exr").string(), "images differ in size: '" + a + "' is 24x16, '" +
                                                    (dir / "small.exr").string() + "' is 12x16"},
       {a + " " + (dir / "missing.exr").string(),
-       "cannot open '" + (dir / "missing.exr").string() + "'"},
-      {a + " " + (dir / "junk.exr").string(), "cannot read '" + (dir / "junk.exr").string()},
+       "cannot open image '" + (dir / "missing.exr").string() + "'"},
+      {a + " " + (dir / "junk.exr").string(), "cannot read image '" + (dir / "junk.exr").string()},
       {a + " " + (dir / "a.txt").string(), "'" + (dir / "a.txt").string() + "' is neither"},
       {a + " " + a + " --diff " + (dir / "no-folder" / "d.png").string(), "--diff: "},
       {a + " " + a + " --diff " + (dir / "d.exr").string(), "must be a .png"},

@@ -2,7 +2,7 @@
 // volumes and weather images are refused before they are read when they are not regular files
 // of a plausible size, a weather image's size comes from its header before any pixel is decoded,
 // damage (a flipped byte, a broken PNG CRC, missing EXR channels) is an error, and every message
-// is one line that names the file.
+// is one line that names the file. The pictures `nimbus compare` reads get the same checks.
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -22,6 +22,7 @@
 #include <iterator>
 #include <thread>
 
+#include "io/image_reader.h"
 #include "io/image_writer.h"
 #include "io/scene.h"
 #include "io/texture_files.h"
@@ -345,6 +346,62 @@ TEST(WeatherImage, FifoAndFolderAreRefused) {
   fs::create_directories(dir / "folder.exr");
   EXPECT_EQ(weather_error(dir / "folder.exr"),
             "weather image '" + (dir / "folder.exr").string() + "' is a folder");
+}
+
+// The pictures `nimbus compare` reads go through the same checks as a weather map's.
+std::string picture_error(const fs::path& path) {
+  return error_within_5s([&] { read_rgb_image(path); });
+}
+
+TEST(ComparePicture, DamagedPngFifoAndExrWithoutGreenAreRefusedNamingTheFile) {
+  const fs::path dir = scratch();
+  const fs::path good = dir / "good.png";
+  write_png(good, 8, 8, grey_pixels(8, 8));
+  EXPECT_EQ(read_rgb_image(good).width, 8u);
+  std::string png = bytes_of(good);
+  png[png.find("IDAT") + 6] ^= 0x01;
+  write_bytes(dir / "bad.png", png);
+  EXPECT_EQ(picture_error(dir / "bad.png"), "image '" + (dir / "bad.png").string() +
+                                                "' is damaged: chunk IDAT fails its CRC check");
+  const fs::path huge = dir / "huge.png";
+  write_png(huge, 1, 1, grey_pixels(1, 1));
+  claim_png_size(huge, 16385, 2);
+  EXPECT_EQ(picture_error(huge), "image '" + huge.string() +
+                                     "' is 16385x2; pictures to compare are at most 16384x16384");
+  const fs::path fifo = dir / "fifo.exr";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(error_within_5s([&] { read_rgb_image(fifo); }, fifo),
+            "image '" + fifo.string() + "' is a FIFO, not a regular file");
+  write_exr_channels(dir / "rb.exr", 4, 4, {"R", "B"});
+  EXPECT_EQ(picture_error(dir / "rb.exr"),
+            "image '" + (dir / "rb.exr").string() +
+                "' has no G channel; a picture to compare needs R, G and B");
+  write_exr_channels(dir / "rgb.exr", 4, 4, {"R", "G", "B"});
+  EXPECT_EQ(read_rgb_image(dir / "rgb.exr").rgb[0], 1.0f);
+}
+
+// A data window far from the origin is read through integers, not by moving a pointer out of
+// its buffer (undefined behaviour, and a wild address for a window near the int limits).
+TEST(ComparePicture, ExrWhoseDataWindowLiesFarFromTheOriginIsRead) {
+  const fs::path path = scratch() / "far.exr";
+  constexpr int k_far = 100000000;
+  const Imath::Box2i window(Imath::V2i(k_far, k_far), Imath::V2i(k_far + 3, k_far + 1));
+  Imf::Header header(Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(3, 1)), window);
+  for (const char* n : {"R", "G", "B"}) header.channels().insert(n, Imf::Channel(Imf::HALF));
+  {
+    Imf::OutputFile file(path.c_str(), header);
+    std::vector<uint16_t> plane(4 * 2, 0x3800);  // 0.5 as a half
+    const uintptr_t origin = uintptr_t(int64_t(k_far) + int64_t(k_far) * 4) * 2;
+    char* base = reinterpret_cast<char*>(reinterpret_cast<uintptr_t>(plane.data()) - origin);
+    Imf::FrameBuffer fb;
+    for (const char* n : {"R", "G", "B"}) fb.insert(n, Imf::Slice(Imf::HALF, base, 2, 8));
+    file.setFrameBuffer(fb);
+    file.writePixels(2);
+  }
+  const RgbImage picture = read_rgb_image(path);
+  EXPECT_EQ(picture.width, 4u);
+  EXPECT_EQ(picture.height, 2u);
+  EXPECT_EQ(picture.rgb.back(), 0.5f);
 }
 
 }  // namespace

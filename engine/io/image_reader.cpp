@@ -1,49 +1,51 @@
 #include "io/image_reader.h"
 
-#include <ImfRgbaFile.h>
-#include <stb_image.h>
+#include "io/image_decode.h"
+#include "io/input_file.h"
 
 namespace nimbus {
 namespace fs = std::filesystem;
 
+namespace {
+// Nimbus renders at most 16384 a side; a larger picture is refused from its header.
+constexpr uint32_t k_max_compare_side = 16384;
+// An uncompressed 16384x16384 RGBA half EXR is 2 GiB; anything bigger is not a Nimbus frame.
+constexpr uint64_t k_max_compare_file_bytes = uint64_t(2) << 30;
+
+ImageSizeCheck compare_size_check(const std::string& name) {
+  return [name](uint64_t w, uint64_t h) {
+    if (w == 0 || h == 0) throw IoError(name + " is empty (" + size_text(w, h) + ")");
+    if (w > k_max_compare_side || h > k_max_compare_side)
+      throw IoError(name + " is " + size_text(w, h) + "; pictures to compare are at most " +
+                    size_text(k_max_compare_side, k_max_compare_side));
+  };
+}
+}  // namespace
+
 RgbImage read_rgb_image(const fs::path& path) {
   auto format = image_format_for(path);
   if (!format) throw IoError("'" + path.string() + "' is neither .png nor .exr");
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw IoError("cannot open '" + path.string() + "'");
+  InputFile file(path, "image", k_max_compare_file_bytes);
   RgbImage out;
   out.format = *format;
   if (*format == ImageFileFormat::Png) {
-    int w = 0, h = 0, n = 0;
-    unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 3);
-    if (!data) throw IoError("cannot read '" + path.string() + "': " + stbi_failure_reason());
-    out.width = static_cast<uint32_t>(w);
-    out.height = static_cast<uint32_t>(h);
-    out.rgb.resize(size_t(w) * h * 3);
-    for (size_t i = 0; i < out.rgb.size(); ++i) out.rgb[i] = data[i] / 255.0f;
-    stbi_image_free(data);
+    const DecodedPng png = decode_png(file, 3, compare_size_check(file.name()));
+    out.width = png.width;
+    out.height = png.height;
+    out.rgb.resize(png.bytes.size());
+    for (size_t i = 0; i < png.bytes.size(); ++i) out.rgb[i] = png.bytes[i] / 255.0f;
   } else {
-    try {
-      Imf::RgbaInputFile file(path.c_str());
-      Imath::Box2i box = file.dataWindow();
-      const int w = box.max.x - box.min.x + 1, h = box.max.y - box.min.y + 1;
-      if (w <= 0 || h <= 0 || w > 16384 || h > 16384) throw IoError("bad size");
-      std::vector<Imf::Rgba> px(size_t(w) * h);
-      file.setFrameBuffer(px.data() - box.min.x - size_t(box.min.y) * w, 1, w);
-      file.readPixels(box.min.y, box.max.y);
-      out.width = static_cast<uint32_t>(w);
-      out.height = static_cast<uint32_t>(h);
-      out.rgb.resize(px.size() * 3);
-      for (size_t i = 0; i < px.size(); ++i) {
-        out.rgb[3 * i + 0] = px[i].r;
-        out.rgb[3 * i + 1] = px[i].g;
-        out.rgb[3 * i + 2] = px[i].b;
-      }
-    } catch (const std::exception& e) {
-      throw IoError("cannot read '" + path.string() + "': " + e.what());
+    const DecodedExr exr = decode_exr(file, path, compare_size_check(file.name()),
+                                      "a picture to compare needs R, G and B");
+    out.width = exr.width;
+    out.height = exr.height;
+    out.rgb.resize(exr.pixels.size() * 3);
+    for (size_t i = 0; i < exr.pixels.size(); ++i) {
+      out.rgb[3 * i + 0] = exr.pixels[i].r;
+      out.rgb[3 * i + 1] = exr.pixels[i].g;
+      out.rgb[3 * i + 2] = exr.pixels[i].b;
     }
   }
-  if (out.width == 0 || out.height == 0) throw IoError("'" + path.string() + "' is empty");
   return out;
 }
 

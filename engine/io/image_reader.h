@@ -19,7 +19,8 @@ struct RgbImage {
   bool linear() const { return format == ImageFileFormat::Exr; }
 };
 
-// Throws IoError naming the file: unknown extension, missing, unreadable, empty.
+// Throws IoError naming the file: unknown extension, missing, not a regular file, damaged (a PNG
+// chunk CRC), unreadable, empty, larger than 16384 a side, or an EXR without R, G or B.
 RgbImage read_rgb_image(const std::filesystem::path& path);
 
 }  // namespace nimbus

@@ -1,9 +1,5 @@
 #include "io/texture_files.h"
 
-#include <ImfChannelList.h>
-#include <ImfHeader.h>
-#include <ImfRgbaFile.h>
-#include <stb_image.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -12,9 +8,9 @@
 #include <limits>
 #include <optional>
 
+#include "io/image_decode.h"
 #include "io/image_writer.h"
 #include "io/input_file.h"
-#include "io/png_chunks.h"
 
 namespace nimbus {
 namespace fs = std::filesystem;
@@ -123,76 +119,39 @@ std::vector<uint8_t> load_noise_file(const fs::path& path, const ImageDesc& expe
 
 namespace {
 
-std::string size_text(uint64_t w, uint64_t h) {
-  return std::to_string(w) + "x" + std::to_string(h);
-}
-
 // Both sides from 1 to k_max_weather_image_side, from the header, before decoding.
-void check_weather_size(const std::string& name, uint64_t w, uint64_t h) {
-  constexpr uint32_t max = k_max_weather_image_side;
-  if (w == 0 || h == 0 || w > max || h > max)
-    throw IoError(name + " is " + size_text(w, h) + "; a weather map is 1x1 to " +
-                  size_text(max, max));
+ImageSizeCheck weather_size_check(const std::string& name) {
+  return [name](uint64_t w, uint64_t h) {
+    constexpr uint32_t max = k_max_weather_image_side;
+    if (w == 0 || h == 0 || w > max || h > max)
+      throw IoError(name + " is " + size_text(w, h) + "; a weather map is 1x1 to " +
+                    size_text(max, max));
+  };
 }
 
 Rgba8Image load_weather_png(const InputFile& file) {
-  const std::string bytes = file.read_all();
-  const std::span<const uint8_t> data(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
-  const PngHeader header = check_png_chunks(data, file.name());
-  check_weather_size(file.name(), header.width, header.height);
-  int w, h, n;
-  unsigned char* pixels =
-      stbi_load_from_memory(data.data(), static_cast<int>(data.size()), &w, &h, &n, 4);
-  if (!pixels) throw IoError("cannot read " + file.name() + ": " + stbi_failure_reason());
-  Rgba8Image out;
-  out.width = static_cast<uint32_t>(w);
-  out.height = static_cast<uint32_t>(h);
-  out.pixels.assign(pixels, pixels + size_t(w) * h * 4);
-  stbi_image_free(pixels);
-  return out;
+  DecodedPng png = decode_png(file, 4, weather_size_check(file.name()));
+  return Rgba8Image{png.width, png.height, std::move(png.bytes)};
 }
 
-Rgba8Image load_weather_exr(const fs::path& path, const std::string& name) {
-  try {
-    Imf::RgbaInputFile file(path.c_str());  // reads the header only
-    std::string missing;
-    for (const char* channel : {"R", "G", "B"})
-      if (!file.header().channels().findChannel(channel))
-        missing += std::string(missing.empty() ? "" : ", ") + channel;
-    if (!missing.empty())
-      throw IoError(name + " has no " + missing +
-                    " channel; a weather map needs R (coverage), G (precipitation) and B (type)");
-    const Imath::Box2i box = file.dataWindow();
-    const int64_t w = int64_t(box.max.x) - box.min.x + 1, h = int64_t(box.max.y) - box.min.y + 1;
-    check_weather_size(name, uint64_t(std::max<int64_t>(w, 0)), uint64_t(std::max<int64_t>(h, 0)));
-    std::vector<Imf::Rgba> px(size_t(w) * size_t(h));
-    // OpenEXR addresses pixel (x, y) at base + x + y * w, so base is the buffer moved back by the
-    // data window's origin; in integers, as the window may lie far from 0 (no pointer overflow).
-    const uintptr_t origin =
-        uintptr_t(int64_t(box.min.x) + int64_t(box.min.y) * w) * sizeof(Imf::Rgba);
-    file.setFrameBuffer(
-        reinterpret_cast<Imf::Rgba*>(reinterpret_cast<uintptr_t>(px.data()) - origin), 1,
-        size_t(w));
-    file.readPixels(box.min.y, box.max.y);
-    Rgba8Image out;
-    out.width = static_cast<uint32_t>(w);
-    out.height = static_cast<uint32_t>(h);
-    out.pixels.resize(px.size() * 4);
-    auto to8 = [](float v) {
-      return static_cast<uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
-    };
-    for (size_t i = 0; i < px.size(); ++i) {
-      out.pixels[4 * i + 0] = to8(px[i].r);
-      out.pixels[4 * i + 1] = to8(px[i].g);
-      out.pixels[4 * i + 2] = to8(px[i].b);
-      out.pixels[4 * i + 3] = 255;
-    }
-    return out;
-  } catch (const IoError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw IoError("cannot read " + name + ": " + e.what());
+Rgba8Image load_weather_exr(const InputFile& file, const fs::path& path) {
+  const DecodedExr exr =
+      decode_exr(file, path, weather_size_check(file.name()),
+                 "a weather map needs R (coverage), G (precipitation) and B (type)");
+  Rgba8Image out;
+  out.width = exr.width;
+  out.height = exr.height;
+  out.pixels.resize(exr.pixels.size() * 4);
+  auto to8 = [](float v) {
+    return static_cast<uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+  };
+  for (size_t i = 0; i < exr.pixels.size(); ++i) {
+    out.pixels[4 * i + 0] = to8(exr.pixels[i].r);
+    out.pixels[4 * i + 1] = to8(exr.pixels[i].g);
+    out.pixels[4 * i + 2] = to8(exr.pixels[i].b);
+    out.pixels[4 * i + 3] = 255;
   }
+  return out;
 }
 
 }  // namespace
@@ -202,7 +161,7 @@ Rgba8Image load_weather_image(const fs::path& path) {
   if (!format) throw IoError("weather image '" + path.string() + "' must be .png or .exr");
   InputFile file(path, "weather image", k_max_weather_file_bytes);
   if (*format == ImageFileFormat::Png) return load_weather_png(file);
-  return load_weather_exr(path, file.name());
+  return load_weather_exr(file, path);
 }
 
 }  // namespace nimbus
