@@ -157,9 +157,6 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 int run_bench(const BenchOptions& options) {
   std::vector<std::pair<uint32_t, uint32_t>> resolutions = parse_resolutions(options.resolutions);
   check_overrides(options.sets);
-  std::error_code ec;
-  if (!std::filesystem::is_directory(options.out_dir, ec))
-    throw InputError("output folder '" + options.out_dir + "' does not exist");
   check_output_file((std::filesystem::path(options.out_dir) / "bench.md").string());
   Context context({.validation = options.gpu.validation, .device_name = options.gpu.device});
   Renderer renderer(context);

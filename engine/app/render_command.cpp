@@ -53,15 +53,8 @@ void check_frame_limits(Renderer& renderer, const RenderRequest& request, const 
 }
 
 void check_output_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  fs::path parent = fs::path(path).parent_path();
-  if (parent.empty()) parent = ".";
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec))
-    throw InputError("output folder '" + parent.string() + "' does not exist");
-  if (fs::is_directory(path, ec)) throw InputError("output '" + path + "' is a folder");
   try {
-    check_folder_writable(parent);
+    check_output_file_path(path);
   } catch (const IoError& e) {
     throw InputError(e.what());
   }
@@ -150,11 +143,8 @@ int run_render(const RenderOptions& options) {
 }
 
 int run_bake_noise(const BakeNoiseOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(options.out, ec))
-    throw InputError("output folder '" + options.out + "' does not exist");
   try {
-    check_folder_writable(options.out);
+    check_output_folder(options.out);
   } catch (const IoError& e) {
     throw InputError(e.what());
   }

@@ -128,4 +128,23 @@ void check_folder_writable(const fs::path& folder) {
     throw IoError("output folder '" + dir.string() + "' is not writable: " + std::strerror(error));
 }
 
+void check_output_folder(const fs::path& folder) {
+  const fs::path dir = folder.empty() ? fs::path(".") : folder;
+  std::error_code ec;
+  const fs::file_status status = fs::status(dir, ec);
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw IoError("output folder '" + dir.string() + "' is a file, not a folder");
+  if (ec && ec != std::errc::no_such_file_or_directory)  // a file on the way, a symlink loop
+    throw IoError("output folder '" + dir.string() + "' cannot be used: " + ec.message());
+  if (!fs::is_directory(status))
+    throw IoError("output folder '" + dir.string() + "' does not exist");
+  check_folder_writable(dir);
+}
+
+void check_output_file_path(const fs::path& path) {
+  check_output_folder(path.parent_path());
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw IoError("output '" + path.string() + "' is a folder");
+}
+
 }  // namespace nimbus

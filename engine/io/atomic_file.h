@@ -32,6 +32,14 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path);
 // virtual file system).
 void check_folder_writable(const std::filesystem::path& folder);
 
+// Throws IoError unless `folder` ("" is ".") exists, is a folder (not a file, not behind a file
+// or a symlink loop) and takes new files (check_folder_writable).
+void check_output_folder(const std::filesystem::path& folder);
+
+// Throws IoError unless a file can be written at `path`: its folder passes check_output_folder
+// and `path` is not itself a folder.
+void check_output_file_path(const std::filesystem::path& path);
+
 // Installs handlers for SIGINT and SIGTERM that remove every temporary being written and exit
 // with 128 + the signal (130, 143), as a shell reports a process the signal killed. The handler
 // only calls unlink() on paths registered beforehand and _exit(), both async-signal-safe.

@@ -60,18 +60,7 @@ ImageFileFormat check_output_path(const fs::path& path) {
   auto format = image_format_for(path);
   if (!format)
     throw IoError("output '" + path.string() + "' has an unknown extension; use .png or .exr");
-  fs::path parent = path.parent_path();
-  if (parent.empty()) parent = ".";
-  std::error_code ec;
-  const fs::file_status folder = fs::status(parent, ec);
-  if (fs::exists(folder) && !fs::is_directory(folder))
-    throw IoError("output folder '" + parent.string() + "' is a file, not a folder");
-  if (ec && ec != std::errc::no_such_file_or_directory)  // a file on the way, a symlink loop
-    throw IoError("output folder '" + parent.string() + "' cannot be used: " + ec.message());
-  if (!fs::is_directory(folder))
-    throw IoError("output folder '" + parent.string() + "' does not exist");
-  if (fs::is_directory(path, ec)) throw IoError("output '" + path.string() + "' is a folder");
-  check_folder_writable(parent);
+  check_output_file_path(path);
   return *format;
 }
 
