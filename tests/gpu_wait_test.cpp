@@ -40,6 +40,16 @@ TEST(GpuWait, RefusesWhatIsNoLimit) {
   }
 }
 
+TEST(GpuWait, AValueWithAControlCharacterStaysOneLineInTheMessage) {
+  try {
+    parse_gpu_wait_policy("5\n\x1b[2J");
+    ADD_FAILURE() << "accepted a value with a newline";
+  } catch (const nimbus::EnvSwitchError& e) {
+    EXPECT_NE(std::string(e.what()).find("NIMBUS_GPU_TIMEOUT_S='5??[2J'"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(GpuWait, NoteNamesTheWorkAndTheTime) {
   EXPECT_EQ(nimbus::gpu_wait_note("frame 3", 41.7),
             "note: the GPU is still working on frame 3 (41 s so far; no time limit is set, "

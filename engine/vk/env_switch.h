@@ -3,6 +3,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <string>
 
 namespace nimbus {
 
@@ -16,5 +17,9 @@ class EnvSwitchError : public std::runtime_error {
 // letter case); unset or empty is `fallback`. Anything else throws EnvSwitchError naming the
 // variable and its value.
 bool env_switch(const char* name, bool fallback = false);
+
+// A variable's value as an error message may show it: its first 40 characters, each byte that
+// is not printable (a newline, an escape sequence) as '?', so that the message stays one line.
+std::string shown_env_value(const char* raw);
 
 }  // namespace nimbus

@@ -17,7 +17,7 @@ GpuWaitPolicy parse_gpu_wait_policy(const char* timeout_s) {
   const bool plain = std::strspn(timeout_s, "0123456789.eE+-") == std::strlen(timeout_s);
   if (!plain || end == timeout_s || *end != '\0' || !std::isfinite(seconds) || seconds <= 0 ||
       seconds > 1e6)
-    throw EnvSwitchError("NIMBUS_GPU_TIMEOUT_S='" + std::string(timeout_s) +
+    throw EnvSwitchError("NIMBUS_GPU_TIMEOUT_S='" + shown_env_value(timeout_s) +
                          "' is not a time limit: give seconds, more than 0 and at most 1e6, or "
                          "leave it unset for no limit");
   policy.limit_s = seconds;
