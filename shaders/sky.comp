@@ -23,13 +23,10 @@ void main() {
       sky_view_radiance(sky_view, dir, sunlight) + sun_disc_radiance(transmittance_lut, dir, sunlight);
 
   float cirrus_coverage = f.cirrus.coverage;
-  if (cirrus_coverage > 0.0 && dir.y > 0.0) {
-    float t = ray_sphere(f.camera.altitude_m, dir.y, f.cirrus.altitude_m).y;
+  float t = cirrus_distance(f.camera.altitude_m, dir.y, f.cirrus.altitude_m);
+  if (cirrus_coverage > 0.0 && t > 0.0) {
     vec3 p = f.camera.position + dir * t;
-    // Streaks along the wind: stretch the noise 4:1 in the downwind direction.
-    vec2 xz = p.xz + f.wind.offset_m * 2.0;
-    vec2 along = f.wind.direction, across = vec2(-along.y, along.x);
-    vec2 uv = vec2(dot(xz, along) * 0.25, dot(xz, across)) * f.cirrus.frequency;
+    vec2 uv = cirrus_uv(p.xz, f.wind.offset_m, f.wind.direction, f.cirrus.frequency);
     float n = textureLod(noise_2d, uv, 0.0).b;
     float alpha = saturate(remap(n, 1.0 - cirrus_coverage, 1.0, 0.0, 1.0));
     alpha *= saturate(dir.y * 8.0) * 0.7;  // thin near the horizon, never opaque

@@ -131,5 +131,28 @@ TEST(CloudMath, SunlightReddensAtLowSun) {
   EXPECT_TRUE(std::isfinite(air_mass(-0.1f)));
 }
 
+// The cloud density samples the noise at world - offset (cloud_density.glsl): a feature moves
+// downwind. The cirrus must drift the same way, twice as fast.
+TEST(CloudMath, CirrusDriftsDownwindAtTwiceTheCloudsSpeed) {
+  const vec2 downwind = normalize(vec2(1.0f, 0.5f));
+  const vec2 offset = downwind * 300.0f;  // the clouds below have moved 300 m downwind
+  const vec2 start(1234.0f, -567.0f);
+  const vec2 then = cirrus_uv(start, vec2(0.0f), downwind, 1e-4f);
+  const vec2 now = cirrus_uv(start + offset * 2.0f, offset, downwind, 1e-4f);
+  EXPECT_NEAR(now.x, then.x, 1e-5f);
+  EXPECT_NEAR(now.y, then.y, 1e-5f);
+  // Upwind (the old sign) it is somewhere else.
+  const vec2 upwind = cirrus_uv(start - offset * 2.0f, offset, downwind, 1e-4f);
+  EXPECT_GT(std::abs(upwind.x - then.x), 0.01f);
+}
+
+TEST(CloudMath, CirrusIsSeenOnlyFromBelowItsLayer) {
+  EXPECT_NEAR(cirrus_distance(0.0f, 1.0f, 9000.0f), 9000.0f, 1.0f);  // straight up from the ground
+  EXPECT_GT(cirrus_distance(500.0f, 0.05f, 9000.0f), 9000.0f);       // low rays reach it far off
+  EXPECT_LT(cirrus_distance(0.0f, -0.1f, 9000.0f), 0.0f);            // looking down
+  EXPECT_LT(cirrus_distance(10000.0f, 0.5f, 9000.0f), 0.0f);         // above it: behind the camera
+  EXPECT_LT(cirrus_distance(10000.0f, -0.5f, 9000.0f), 0.0f);        // above it, looking down
+}
+
 }  // namespace
 }  // namespace nimbus::gpu

@@ -12,7 +12,9 @@ namespace nimbus::gpu {
 NIMBUS_CONST float k_pi = 3.14159265358979;
 NIMBUS_CONST float k_earth_radius_m = 6371000.0;
 
-NIMBUS_FN float saturate(float x) { return clamp(x, 0.0f, 1.0f); }
+NIMBUS_FN float saturate(float x) {
+  return clamp(x, 0.0f, 1.0f);
+}
 
 // remap(v, lo, hi, nlo, nhi) = nlo + (v - lo) / (hi - lo) * (nhi - nlo)   [5.2]
 NIMBUS_FN float remap(float v, float lo, float hi, float nlo, float nhi) {
@@ -139,7 +141,9 @@ NIMBUS_FN float powder(float tau, float strength) {
 // Multiply scattered sunlight, an isotropic lobe that fades with depth more slowly than single
 // scattering (Wrenninge-style octave: a quarter of the extinction). Not in the thesis; its
 // strength is a scene parameter (light.multiple_scattering, 0 turns it off).
-NIMBUS_FN float multiple_scattering(float tau) { return exp(-0.25f * tau) / (4.0f * k_pi); }
+NIMBUS_FN float multiple_scattering(float tau) {
+  return exp(-0.25f * tau) / (4.0f * k_pi);
+}
 
 // ---- light volume: the light cone baked over the cloud layer around the camera ------------
 // A camera-centred box: x and z span +-radius around the camera, each axis warped as
@@ -152,14 +156,14 @@ NIMBUS_CONST float k_light_volume_warp_m = 2000.0f;
 
 // Warped coordinate in [-1, 1] of a horizontal offset `d` (m) from the camera.
 NIMBUS_FN float light_volume_warp(float d, float radius) {
-  float w = log(1.0f + abs(d) / k_light_volume_warp_m) /
-            log(1.0f + radius / k_light_volume_warp_m);
+  float w = log(1.0f + abs(d) / k_light_volume_warp_m) / log(1.0f + radius / k_light_volume_warp_m);
   return d < 0.0f ? -w : w;
 }
 
 // Its inverse: the offset (m) at warped coordinate `w` in [-1, 1].
 NIMBUS_FN float light_volume_unwarp(float w, float radius) {
-  float d = k_light_volume_warp_m * (exp(abs(w) * log(1.0f + radius / k_light_volume_warp_m)) - 1.0f);
+  float d =
+      k_light_volume_warp_m * (exp(abs(w) * log(1.0f + radius / k_light_volume_warp_m)) - 1.0f);
   return w < 0.0f ? -d : d;
 }
 
@@ -216,10 +220,28 @@ NIMBUS_FN vec3 sky_radiance(vec3 dir, vec3 sun_dir, vec3 sun, float mie_g) {
   vec3 br = k_rayleigh * k_rayleigh_height;
   vec3 bm = k_mie * k_mie_height;
   vec3 extinction = exp(-(br + bm) * m);
-  vec3 phase = (br * rayleigh_phase(cos_theta) + bm * henyey_greenstein(cos_theta, mie_g)) /
-               (br + bm);
+  vec3 phase =
+      (br * rayleigh_phase(cos_theta) + bm * henyey_greenstein(cos_theta, mie_g)) / (br + bm);
   // Single-scattered sunlight along the view path (phase per steradian).
   return sun * phase * (vec3(1.0f) - extinction);
+}
+
+// The cirrus layer [5.4]: a thin sheet at `layer_altitude`, seen only from below it (a camera
+// above it would need the sheet drawn in front of the lower clouds, which the sky pass, drawn
+// behind them, cannot). Distance along the ray to the sheet, or -1 where the ray misses it.
+NIMBUS_FN float cirrus_distance(float altitude, float dir_y, float layer_altitude) {
+  if (altitude >= layer_altitude || dir_y <= 0.0f) return -1.0f;
+  return ray_sphere(altitude, dir_y, layer_altitude).y;
+}
+
+// Texture coordinates of the cirrus at world point `xz` when the clouds below have drifted by
+// `wind_offset_m`: the sheet drifts the same way at twice the speed (jet-level wind above the
+// cumulus layer), so the pattern found at `xz` now was at `xz - 2 offset` at time 0. Streaks run
+// along the wind: the noise is stretched 4:1 downwind.
+NIMBUS_FN vec2 cirrus_uv(vec2 xz, vec2 wind_offset_m, vec2 wind_direction, float frequency) {
+  vec2 moved = xz - wind_offset_m * 2.0f;
+  vec2 across = vec2(-wind_direction.y, wind_direction.x);
+  return vec2(dot(moved, wind_direction) * 0.25f, dot(moved, across)) * frequency;
 }
 
 #ifdef __cplusplus
