@@ -58,7 +58,7 @@ nimbus_layer(timing DIRS engine/timing USES io vk shared LIBS nlohmann_json::nlo
 nimbus_layer(passes DIRS passes USES graph shared)
 nimbus_layer(renderer DIRS engine/renderer USES passes io timing LIBS nimbus_shaders)
 nimbus_layer(window DIRS engine/window USES vk LIBS glfw)
-nimbus_layer(ui DIRS engine/ui USES renderer window LIBS PkgConfig::IMGUI)
+nimbus_layer(ui DIRS engine/ui USES renderer window LIBS PkgConfig::IMGUI nlohmann_json::nlohmann_json)
 
 file(GLOB NIMBUS_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/app/*.cpp)
 list(FILTER NIMBUS_APP_SOURCES EXCLUDE REGEX "/sanitizer_options\\.cpp$")

@@ -2,41 +2,12 @@
 // the middle of the run, then the presented image (UI hidden) against the offscreen render of
 // the same scene; and the panels actually drawn when the UI is on.
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
-#include <filesystem>
-
+#include "demo_support.h"
 #include "image_compare.h"
-#include "run_command.h"
 
 namespace {
-namespace fs = std::filesystem;
-
-int run(const std::string& command, std::string* output) {
-  CommandResult r = run_command(command);
-  *output = r.output;
-  return r.exit_code;
-}
-
-std::string demo(const std::string& args) {
-  return "xvfb-run -a -s '-screen 0 1280x720x24' " + std::string(NIMBUS_BINARY) +
-         " demo --validation " + args;
-}
-
-std::vector<uint8_t> load(const fs::path& p, int& w, int& h) {
-  int n;
-  unsigned char* data = stbi_load(p.c_str(), &w, &h, &n, 4);
-  if (!data) return {};
-  std::vector<uint8_t> out(data, data + size_t(w) * h * 4);
-  stbi_image_free(data);
-  return out;
-}
-
-fs::path dir() {
-  fs::path d = fs::path(NIMBUS_TEST_OUTPUT_DIR) / "demo";
-  fs::create_directories(d);
-  return d;
-}
+using namespace demo_support;
 
 class Demo : public ::testing::Test {
  protected:

@@ -52,6 +52,29 @@ TEST_F(ScenePanel, EveryKeyHasAWidget) {
   EXPECT_NE(std::find(drawn.begin(), drawn.end(), "path.yaw_dps"), drawn.end());
 }
 
+TEST_F(ScenePanel, EveryKeyResetsToItsDefault) {
+  Scene scene = scene_defaults();
+  for (const SceneKey& k : scene_keys()) {
+    EXPECT_TRUE(scene_key_at_default(scene, k)) << k.key;
+    switch (k.type) {
+      case SceneKeyType::Number:
+      case SceneKeyType::Integer:
+        *scene_number(scene, k.key) = float(k.default_number == k.max ? k.min : k.max);
+        break;
+      case SceneKeyType::Switch:
+        *scene_switch(scene, k.key) = !k.default_switch;
+        break;
+      case SceneKeyType::Text:
+        *scene_text(scene, k.key) = "other.png";
+        break;
+    }
+    EXPECT_FALSE(scene_key_at_default(scene, k)) << k.key;
+  }
+  draw(scene, true);  // every key's reset button drawn (reset needs a click, not a frame)
+  for (const SceneKey& k : scene_keys()) reset_scene_key(scene, k);
+  EXPECT_EQ(scene_to_json(scene), scene_to_json(scene_defaults()));
+}
+
 TEST_F(ScenePanel, OnlyTheCloudsGroupStartsOpen) {
   Scene scene = scene_defaults();
   std::vector<std::string> drawn = draw(scene, false);

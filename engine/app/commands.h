@@ -100,6 +100,7 @@ struct DemoOptions {
   std::string resize_at;  // "FRAME:WxH": resize the window at that frame (tests)
   int minimize_at = -1;   // minimise the window at that frame, restore 3 frames later (tests)
   int64_t soak = -1;      // >= 0: the seed of a scripted soak run (app/soak_script.h; tests)
+  std::string input;      // an input script (ui/input_script.h; tests)
   std::vector<std::string> sets;  // --set KEY=VALUE over the scene, in command-line order
 };
 

@@ -1,6 +1,8 @@
-// nimbus demo: fly through the clouds and tune them live. A GLFW window presents the render
-// graph's frame (through a blit pass) with Dear ImGui over it; every scene key has a widget,
-// generated from the scene key table; timings come from the same PassTimer as `profile`.
+// nimbus demo: fly through the clouds and author them live. A GLFW window presents the render
+// graph's frame (through a blit pass) with Dear ImGui over it (demo_panels.cpp: every scene key
+// has a widget, generated from the scene key table; timings come from the same PassTimer as
+// `profile`); input goes through one InputDevice, fed by GLFW or a test's --input script, to
+// the handler of the binding table (demo_input.cpp).
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
 #include <unistd.h>
@@ -13,6 +15,9 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/demo_input.h"
+#include "app/demo_panels.h"
+#include "app/demo_state.h"
 #include "app/soak_script.h"
 #include "io/image_writer.h"
 #include "passes/present_pass.h"
@@ -20,26 +25,25 @@
 #include "renderer/frame_params.h"
 #include "renderer/renderer.h"
 #include "timing/capture_files.h"
-#include "ui/scene_panel.h"
+#include "ui/input_script.h"
 #include "ui/ui_layer.h"
 #include "vk/context.h"
+#include "window/input_device.h"
 #include "window/window.h"
 
 namespace nimbus {
 namespace {
 
-// Everything the graph is built from: any change rebuilds it. Camera and time are read every
-// frame instead, so flying keeps the temporal history.
+namespace fs = std::filesystem;
+
+// Everything the graph is built from: any change rebuilds it. Camera, time and the sun are read
+// every frame instead (make_frame_params), so flying and the time of day keep the temporal history.
 std::string structure_key(Scene s, uint32_t view) {
   s.camera = {};
   s.time_s = 0;
+  s.sun.elevation_deg = s.sun.azimuth_deg = 0;
   return scene_to_json(s) + std::to_string(view);
 }
-
-struct Screenshot {
-  std::string path;
-  bool pending = false;
-};
 
 void save_screenshot(const std::string& path, const Buffer& ldr, const Buffer& hdr, uint32_t w,
                      uint32_t h, VkFormat swapchain_format) {
@@ -58,19 +62,6 @@ void save_screenshot(const std::string& path, const Buffer& ldr, const Buffer& h
   std::fprintf(stderr, "saved %s\n", path.c_str());
 }
 
-// What the user controls, shown and edited by the panels.
-struct DemoState {
-  std::shared_ptr<Scene> live;
-  Scene defaults;
-  int view = 0;
-  bool paused = false, orbit = false;
-  float time_of_day = 14.0f;
-  char scene_path[512] = "scene.json";
-  Screenshot shot;
-  std::deque<double> frame_history;
-  std::vector<FrameTiming> last_timings;
-};
-
 // The test hooks: a resize and a minimise/restore in the middle of a run.
 struct TestHooks {
   uint32_t resize_frame = 0, resize_w = 0, resize_h = 0;
@@ -78,16 +69,11 @@ struct TestHooks {
   int restore_in = -1;
 };
 
-// Mouse and key state carried between frames.
-struct InputState {
-  double last_time = 0, last_x = 0, last_y = 0;
-  bool o_was = false, p_was = false, f12_was = false;
-};
-
 // The graph the window's frames run, and what it was built for.
 struct DemoGraph {
   ImageHandle swapchain;
   BufferHandle ldr, hdr;  // screenshot readbacks
+  BufferHandle counters;  // the cloud pass's work, read back every frame
   std::string key;
   uint32_t generation = 0;
   bool capture = false;  // this frame is saved as a screenshot
@@ -169,114 +155,6 @@ struct SoakRun {
   }
 };
 
-// Mouse-look (right button), WASD/QE fly (Shift faster, Ctrl slower), O orbit, Alt + left drag
-// moves the sun, P pauses time and wind, F12 screenshot, Esc quits.
-void handle_input(GLFWwindow* w, bool ui_mouse, bool ui_keys, bool advance_time, InputState& in,
-                  DemoState& state) {
-  Scene& live = *state.live;
-  const double now = glfwGetTime();
-  const float dt = float(std::min(now - in.last_time, 0.1));
-  in.last_time = now;
-  double mx, my;
-  glfwGetCursorPos(w, &mx, &my);
-  if (!ui_mouse && glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
-    live.camera.yaw_deg += float(mx - in.last_x) * 0.15f;
-    live.camera.pitch_deg =
-        std::clamp(live.camera.pitch_deg - float(my - in.last_y) * 0.15f, -89.0f, 89.0f);
-  }
-  if (!ui_mouse && glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
-      glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS) {
-    live.sun.azimuth_deg += float(mx - in.last_x) * 0.2f;
-    live.sun.elevation_deg =
-        std::clamp(live.sun.elevation_deg - float(my - in.last_y) * 0.2f, -10.0f, 90.0f);
-  }
-  in.last_x = mx;
-  in.last_y = my;
-  if (!ui_keys) {
-    float speed = 200.0f;  // m/s
-    if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS) speed *= 10;
-    if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS) speed *= 0.1f;
-    glm::vec3 forward = compass_direction(live.camera.yaw_deg, 0);
-    glm::vec3 right = compass_direction(live.camera.yaw_deg + 90, 0);
-    glm::vec3 move(0);
-    if (glfwGetKey(w, GLFW_KEY_W) == GLFW_PRESS) move += forward;
-    if (glfwGetKey(w, GLFW_KEY_S) == GLFW_PRESS) move -= forward;
-    if (glfwGetKey(w, GLFW_KEY_D) == GLFW_PRESS) move += right;
-    if (glfwGetKey(w, GLFW_KEY_A) == GLFW_PRESS) move -= right;
-    live.camera.east_km += move.x * speed * dt / 1000.0f;
-    live.camera.north_km -= move.z * speed * dt / 1000.0f;
-    if (glfwGetKey(w, GLFW_KEY_E) == GLFW_PRESS) live.camera.altitude_m += speed * dt;
-    if (glfwGetKey(w, GLFW_KEY_Q) == GLFW_PRESS)
-      live.camera.altitude_m = std::max(0.0f, live.camera.altitude_m - speed * dt);
-    bool o = glfwGetKey(w, GLFW_KEY_O) == GLFW_PRESS, p = glfwGetKey(w, GLFW_KEY_P) == GLFW_PRESS,
-         f12 = glfwGetKey(w, GLFW_KEY_F12) == GLFW_PRESS;
-    if (o && !in.o_was) state.orbit = !state.orbit;
-    if (p && !in.p_was) state.paused = !state.paused;
-    if (f12 && !in.f12_was) state.shot.pending = true;
-    in.o_was = o, in.p_was = p, in.f12_was = f12;
-    if (glfwGetKey(w, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(w, 1);
-  }
-  if (state.orbit) live.camera.yaw_deg += 10.0f * dt;
-  if (!state.paused && advance_time) live.time_s += dt;
-}
-
-// The panels: scene file, every scene key, debug view, timing.
-void draw_panels(const Context& context, const Window& window, DemoState& state) {
-  Scene* live = state.live.get();
-  const Scene& defaults = state.defaults;
-  int& view = state.view;
-  bool& paused = state.paused;
-  bool& orbit = state.orbit;
-  float& time_of_day = state.time_of_day;
-  char(&scene_path)[sizeof state.scene_path] = state.scene_path;
-  Screenshot& shot = state.shot;
-  const std::deque<double>& frame_history = state.frame_history;
-  const std::vector<FrameTiming>& last_timings = state.last_timings;
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(440, float(window.extent().height) - 20), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Nimbus");
-  ImGui::Text("%s", context.device_name().c_str());
-  if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::InputText("file", scene_path, sizeof scene_path);
-    if (ImGui::Button("Load")) {
-      try {
-        *live = load_scene(scene_path);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "nimbus: %s\n", e.what());
-      }
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Save")) {
-      std::string text = scene_to_json(*live);
-      write_file_atomically(scene_path,
-                            {reinterpret_cast<const uint8_t*>(text.data()), text.size()});
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Reset")) *live = defaults;
-    ImGui::SameLine();
-    if (ImGui::Button("Screenshot")) shot.pending = true;
-    ImGui::Checkbox("pause time and wind (P)", &paused);
-    ImGui::Checkbox("orbit (O)", &orbit);
-    if (ImGui::SliderFloat("time of day", &time_of_day, 5.0f, 21.0f, "%.1f h")) {
-      // A simple sun path: rises in the east at 6, highest in the south at 13, sets at 20.
-      float f = (time_of_day - 6.0f) / 14.0f;
-      live->sun.elevation_deg = std::max(-5.0f, 60.0f * std::sin(f * 3.14159f));
-      live->sun.azimuth_deg = 90.0f + 180.0f * f;
-    }
-  }
-  draw_scene_panels(*live);
-  if (ImGui::CollapsingHeader("Debug")) draw_debug_view_combo(view);
-  if (ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen)) {
-    std::vector<float> plot(frame_history.begin(), frame_history.end());
-    ImGui::PlotLines("GPU ms", plot.data(), int(plot.size()), 0, nullptr, 0.0f, FLT_MAX,
-                     ImVec2(0, 50));
-    if (!last_timings.empty())
-      for (const PassTiming& p : last_timings.back().passes)
-        ImGui::Text("%-24s %8.2f ms", p.name.c_str(), p.gpu_ms);
-  }
-  ImGui::End();
-}
-
 // Whether the test hooks want this frame skipped (minimised: nothing to draw into).
 bool apply_test_hooks(GLFWwindow* w, uint64_t frame, TestHooks& hooks) {
   if (hooks.resize_w && frame == hooks.resize_frame)
@@ -320,6 +198,8 @@ bool ensure_graph(Renderer& renderer, Window& window, UiLayer* ui, DemoState& st
     add_readback_pass(a.graph, g.swapchain, g.ldr, [&g] { return g.capture; });
     g.hdr = a.buffers.readback(a.graph, "screenshot hdr", pixels * 8);
     add_readback_pass(a.graph, a.frame.hdr, g.hdr, [&g] { return g.capture; });
+    g.counters = a.buffers.readback(a.graph, "counters", sizeof(gpu::CloudCounters));
+    add_buffer_readback_pass(a.graph, a.frame.counters, g.counters);
     runner.build(std::move(a.graph), std::move(a.buffers), {.timing = true},
                  [&](GpuGraph& gpu) { gpu.bind_import(g.swapchain, window.images()[0]); });
   } catch (const IoError& e) {
@@ -347,10 +227,10 @@ bool present_frame(Renderer& renderer, Window& window, UiLayer* ui, bool capture
   runner.run_frame(window.image_available(), window.render_finished(index));
   window.present(index, window.render_finished(index));
   for (FrameTiming& t : runner.collect_timings()) {
-    state.frame_history.push_back(t.gpu_ms);
-    if (state.frame_history.size() > 120) state.frame_history.pop_front();
-    state.last_timings = {std::move(t)};
+    state.timings.push_back(std::move(t));
+    if (state.timings.size() > DemoState::k_timing_history) state.timings.pop_front();
   }
+  std::memcpy(&state.counters, runner.buffers()[g.counters].mapped(), sizeof state.counters);
   if (capture) {
     const VkExtent2D extent = window.extent();
     save_screenshot(state.shot.path, runner.buffers()[g.ldr], runner.buffers()[g.hdr], extent.width,
@@ -364,6 +244,7 @@ bool present_frame(Renderer& renderer, Window& window, UiLayer* ui, bool capture
 struct DemoSetup {
   Scene scene;
   TestHooks hooks;
+  InputScript script;  // --input
   PresentMode mode = PresentMode::Fifo;
 };
 
@@ -379,6 +260,9 @@ DemoSetup check_options(const DemoOptions& options) {
         std::sscanf(options.resize_at.c_str(), "%u:%ux%u", &setup.hooks.resize_frame,
                     &setup.hooks.resize_w, &setup.hooks.resize_h) != 3)
       throw InputError("--resize-at wants FRAME:WIDTHxHEIGHT, not '" + options.resize_at + "'");
+    if (!options.input.empty()) setup.script = InputScript::load(options.input);
+  } catch (const InputScriptError& e) {
+    throw InputError(e.what());
   } catch (const SceneError& e) {
     throw InputError(e.what());
   } catch (const IoError& e) {
@@ -411,6 +295,8 @@ int run_demo(const DemoOptions& options) {
         size_flags(options.width, options.height), uint64_t(options.width) * options.height * 4);
   }
   Window window(context, options.width, options.height, "Nimbus", setup.mode);
+  InputDevice input;
+  input.install(window.handle());  // before Dear ImGui's backend, which chains to it
   Renderer renderer(context);
   std::unique_ptr<UiLayer> ui;
   if (!options.no_ui) ui = std::make_unique<UiLayer>(context, window);
@@ -418,37 +304,67 @@ int run_demo(const DemoOptions& options) {
   DemoState state;
   state.live = std::make_shared<Scene>(setup.scene);
   state.defaults = setup.scene;
+  state.scene_name = options.scene.empty() ? "cumulus" : fs::path(options.scene).stem().string();
+  {
+    const std::vector<std::string> names = embedded_scene_names();
+    const auto shipped = std::find(names.begin(), names.end(), state.scene_name);
+    if (shipped != names.end() && !fs::is_regular_file(options.scene))
+      state.preset = int(shipped - names.begin());
+  }
   state.shot = {options.screenshot.empty() ? "nimbus-demo.png" : options.screenshot, false};
-  InputState input;
-  input.last_time = glfwGetTime();
   DemoGraph graph;
   std::optional<SoakRun> soak;
   if (options.soak >= 0)
     soak.emplace(uint32_t(options.soak), options.width, options.height, options.sets);
-  uint64_t frame = 0, soak_frame = ~0ull;
+  const bool scripted = !setup.script.empty();
+  double last_time = glfwGetTime(), frame_ms = 0;
+  uint64_t frame = 0, soak_frame = ~0ull, script_frame = ~0ull;
   while (!window.should_close() && (options.frames == 0 || frame < options.frames)) {
     glfwPollEvents();
-    if (soak && soak_frame != frame) {  // once per frame, not per retry of a frame
+    if (script_frame != frame) {  // once per frame, not per retry of a frame
+      script_frame = frame;
+      for (const std::string& command : setup.script.apply(frame, input)) {
+        if (command.rfind("preset ", 0) == 0) load_preset(state, command.substr(7));
+        if (command == "print panel") state.print_panel = true;
+      }
+    }
+    for (const std::string& path : input.dropped()) load_dropped_file(state, path);
+    if (soak && soak_frame != frame) {
       soak_frame = frame;
       soak->apply(frame, window.handle(), setup.hooks, state);
       if (window.minimised()) ++soak->reported_minimised;
     }
     if (apply_test_hooks(window.handle(), frame, setup.hooks)) {
       if (soak) ++soak->skipped_frames;
+      input.end_frame();
       ++frame;  // count the minimised frame so the run still ends
       continue;
     }
     if (!window.ensure_swapchain()) {
+      input.end_frame();
       glfwWaitEventsTimeout(0.05);
       continue;
     }
+    const double now = glfwGetTime();
+    const float dt = float(std::min(now - last_time, 0.1));
+    frame_ms = frame_ms == 0 ? dt * 1e3 : 0.9 * frame_ms + 0.1 * dt * 1e3;
+    last_time = now;
     const bool imgui = ui && ImGui::GetCurrentContext();
-    handle_input(window.handle(), imgui && ImGui::GetIO().WantCaptureMouse,
-                 imgui && ImGui::GetIO().WantCaptureKeyboard, !options.frames, input, state);
+    handle_input(window.handle(), input,
+                 {.ui_mouse = imgui && ImGui::GetIO().WantCaptureMouse,
+                  .ui_keys = imgui && ImGui::GetIO().WantCaptureKeyboard},
+                 dt, !options.frames, state);
     if (ui) {
-      ui->new_frame();
-      draw_panels(context, window, state);
+      ui->new_frame(scripted ? &input : nullptr);
+      draw_demo_ui(context, window, ui->scale(), state);
       ui->end_frame();
+    }
+    input.end_frame();
+    if (frame % 15 == 0) {
+      char title[256];
+      std::snprintf(title, sizeof title, "Nimbus - %s - %.1f ms", state.scene_name.c_str(),
+                    frame_ms);
+      glfwSetWindowTitle(window.handle(), title);
     }
     if (!ensure_graph(renderer, window, ui.get(), state, graph)) continue;
     // Copy the frame to the host only when it is saved.

@@ -203,6 +203,8 @@ int main(int argc, char** argv) {
                    "SEED: drive random resizes, minimises and scene reloads for --frames N, and "
                    "print the counts and the resident memory (tests)")
       ->check(whole_number(0, 4294967295));
+  demo_cmd->add_option("--input", demo.input,
+                       "FILE: key, mouse and drop events to replay, one per line (tests)");
   add_gpu_options(*demo_cmd, demo.gpu);
 
   BakeNoiseOptions bake;

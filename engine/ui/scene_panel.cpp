@@ -20,6 +20,34 @@ constexpr double k_slider_span = 1e4;
 
 }  // namespace
 
+bool scene_key_at_default(Scene& scene, const SceneKey& k) {
+  switch (k.type) {
+    case SceneKeyType::Number:
+    case SceneKeyType::Integer:
+      return *scene_number(scene, k.key) == float(k.default_number);
+    case SceneKeyType::Switch:
+      return *scene_switch(scene, k.key) == k.default_switch;
+    case SceneKeyType::Text:
+      return *scene_text(scene, k.key) == k.default_text;
+  }
+  return true;
+}
+
+void reset_scene_key(Scene& scene, const SceneKey& k) {
+  switch (k.type) {
+    case SceneKeyType::Number:
+    case SceneKeyType::Integer:
+      *scene_number(scene, k.key) = float(k.default_number);
+      break;
+    case SceneKeyType::Switch:
+      *scene_switch(scene, k.key) = k.default_switch;
+      break;
+    case SceneKeyType::Text:
+      *scene_text(scene, k.key) = k.default_text;
+      break;
+  }
+}
+
 bool draw_scene_key(Scene& scene, const SceneKey& k) {
   const std::string label = widget_label(k);
   bool changed = false;
@@ -56,6 +84,15 @@ bool draw_scene_key(Scene& scene, const SceneKey& k) {
     }
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", scene_key_tooltip(k).c_str());
+  // A reset button only where the value differs, so the panel shows at a glance what was changed.
+  if (!scene_key_at_default(scene, k)) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton(("reset##" + k.key).c_str())) {
+      reset_scene_key(scene, k);
+      changed = true;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("back to %s", scene_key_default(k).c_str());
+  }
   return changed;
 }
 

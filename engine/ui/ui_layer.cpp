@@ -4,12 +4,14 @@
 #include <backends/imgui_impl_vulkan.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "graph/gpu_graph.h"
 #include "vk/check.h"
 #include "vk/commands.h"
 #include "vk/context.h"
+#include "window/input_device.h"
 #include "window/window.h"
 
 namespace nimbus {
@@ -61,6 +63,12 @@ void UiLayer::init() {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to wherever the demo runs
   ImGui::StyleColorsDark();
+  // A HiDPI screen reports a content scale above 1: sizes and text grow with it (1 to 4).
+  float xscale = 1, yscale = 1;
+  glfwGetWindowContentScale(window.handle(), &xscale, &yscale);
+  scale_ = std::clamp(std::max(xscale, yscale), 1.0f, 4.0f);
+  ImGui::GetStyle().ScaleAllSizes(scale_);
+  ImGui::GetIO().FontGlobalScale = scale_;
   ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
   glfw_backend_ = true;
   ImGui_ImplVulkan_InitInfo init{};
@@ -120,9 +128,17 @@ void UiLayer::sync_framebuffers() {
   generation_ = window_.generation();
 }
 
-void UiLayer::new_frame() {
+void UiLayer::new_frame(const InputDevice* scripted) {
   ImGui_ImplVulkan_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  if (scripted) {  // what the backend polled from GLFW gives way to the script's device
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(float(scripted->x()), float(scripted->y()));
+    for (int b = 0; b < 5; ++b) io.MouseDown[b] = scripted->button_held(b);
+    for (int k = 0; k < InputDevice::k_keys && k < int(IM_ARRAYSIZE(io.KeysDown)); ++k)
+      io.KeysDown[k] = scripted->held(k);
+    io.MouseWheel += float(scripted->scrolled());
+  }
   ImGui::NewFrame();
 }
 

@@ -15,6 +15,7 @@ struct GLFWwindow;
 namespace nimbus {
 
 class Context;
+class InputDevice;
 class Window;
 
 class UiLayer {
@@ -24,11 +25,15 @@ class UiLayer {
   UiLayer(const UiLayer&) = delete;
   UiLayer& operator=(const UiLayer&) = delete;
 
-  void new_frame();  // before any ImGui:: call of the frame
+  // Before any ImGui:: call of the frame. With `scripted` (an input script runs), the mouse and
+  // keys Dear ImGui sees are that device's, not GLFW's.
+  void new_frame(const InputDevice* scripted = nullptr);
   void end_frame();  // ImGui::Render
   // Framebuffers follow the window's swapchain; call after it may have been recreated.
   void sync_framebuffers();
   void set_image_index(uint32_t index) { image_index_ = index; }
+  // The window's content scale the UI was sized for (1 on an ordinary screen, up to 4).
+  float scale() const { return scale_; }
 
   // The graph pass that draws the UI into `target` (the swapchain image).
   void add_pass(RenderGraph& graph, ImageHandle target);
@@ -44,6 +49,7 @@ class UiLayer {
   std::vector<VkFramebuffer> framebuffers_;
   uint32_t generation_ = 0;
   uint32_t image_index_ = 0;
+  float scale_ = 1;
   bool glfw_backend_ = false, vulkan_backend_ = false;
 };
 
