@@ -5,6 +5,7 @@
 // the moved camera as scene JSON.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -125,6 +126,93 @@ TEST_F(DemoAuthoring, FlyingForwardThenCPrintsTheMovedCamera) {
   EXPECT_GT(camera["north_km"].get<double>(), 0.0) << camera.dump();
   EXPECT_EQ(camera["east_km"].get<double>(), 0.0) << camera.dump();
   EXPECT_EQ(camera["altitude_m"].get<double>(), 50.0) << camera.dump();
+}
+
+// The painter (M) over the hidden panel; `stroke` adds the brush and a left drag across the
+// middle of the map view printed by the first run.
+TEST_F(DemoAuthoring, AStrokeChangesTheWeatherTexelsUnderItTheCloudsAndTheSavedPng) {
+  const fs::path d = dir("demo-authoring");
+  const fs::path before = d / "weather-before.png", after = d / "weather-after.png",
+                 saved = d / "painted-scene.json";
+  for (const fs::path& p : {before, after, saved}) fs::remove(p);
+  const std::string open = "0 key F1 tap\n1 key M tap\n4 print painter\n";
+  std::string printed;
+  const auto unpainted =
+      shot("unpainted", input("unpainted", open + "4 save-weather " + before.string() + "\n"),
+           &printed, 12);
+  int wx, wy, ww, wh, mx, my, side;
+  const size_t at = printed.find("painter: ");
+  ASSERT_NE(at, std::string::npos) << printed;
+  ASSERT_EQ(std::sscanf(printed.c_str() + at, "painter: window %d %d %d %d map %d %d %d", &wx, &wy,
+                        &ww, &wh, &mx, &my, &side),
+            7)
+      << printed;
+  // Fill coverage (channel 0 toward 1) with a hard brush of 256 texels, dragged from the map's
+  // centre a tenth of the way east.
+  const int cx = mx + side / 2, cy = my + side / 2;
+  const std::string stroke = "4 brush 0 256 1 0 1\n5 move " + std::to_string(cx) + " " +
+                             std::to_string(cy) + "\n6 button left down\n7 move " +
+                             std::to_string(cx + side / 10) + " " + std::to_string(cy) +
+                             "\n8 button left up\n9 save-weather " + after.string() +
+                             "\n10 save-scene " + saved.string() + "\n";
+  const auto painted = shot("painted", input("painted", open + stroke), &printed, 12);
+
+  int w, h, w2, h2;
+  const auto map_before = load(before, w, h);
+  const auto map_after = load(after, w2, h2);
+  ASSERT_EQ(w, 512) << "the generated weather map should have been read back";
+  ASSERT_EQ(w2, 512);
+  ASSERT_EQ(h2, h);
+  auto texel = [&](const std::vector<uint8_t>& m, int x, int y, int c) {
+    return m[(size_t(y) * size_t(w) + size_t(x)) * 4 + size_t(c)];
+  };
+  const double end_u = double(side / 2 + side / 10) / double(side);  // the drag's end
+  size_t filled = 0, under = 0, outside_changed = 0, other_channels_changed = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      // The stroke's dabs lie on the row through the middle, from u = 0.5 to end_u; the map
+      // tiles, so the brush wraps round its edges.
+      double dist = 1e9;
+      for (int tile = -1; tile <= 1; ++tile) {
+        const double tx = x + 0.5 + tile * w;
+        const double dx = std::max(0.0, std::max(w * 0.5 - tx, tx - w * end_u));
+        dist = std::min(dist, std::hypot(dx, y + 0.5 - h * 0.5));
+      }
+      if (dist < 250) {
+        ++under;
+        filled += texel(map_after, x, y, 0) == 255;
+      } else if (dist > 262) {
+        outside_changed += texel(map_after, x, y, 0) != texel(map_before, x, y, 0);
+      }
+      for (int c = 1; c < 4; ++c)
+        other_channels_changed += texel(map_after, x, y, c) != texel(map_before, x, y, c);
+    }
+  std::printf("stroke: %zu of %zu texels under it filled, %zu changed away from it\n", filled,
+              under, outside_changed);
+  EXPECT_EQ(filled, under) << "every texel under the hard brush should be full coverage";
+  EXPECT_EQ(outside_changed, 0u);
+  EXPECT_EQ(other_channels_changed, 0u);
+  size_t before_full = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) before_full += texel(map_before, x, y, 0) == 255;
+  EXPECT_LT(before_full, under / 2) << "the generated map should not have been full already";
+
+  // The clouds follow: the picture left of the painter's window changes.
+  size_t region = 0, changed = 0;
+  for (int y = 0; y < 180; ++y)
+    for (int x = 0; x < std::min(wx, 320); ++x) {
+      const size_t p = (size_t(y) * 320 + size_t(x)) * 4;
+      ++region;
+      changed += !std::equal(&painted[p], &painted[p] + 4, &unpainted[p]);
+    }
+  std::printf("clouds: %zu of %zu pixels left of the painter changed\n", changed, region);
+  EXPECT_GT(double(changed), 0.05 * double(region));
+
+  // The saved scene refers to the saved map, relative to the scene's folder.
+  std::ifstream scene_file(saved);
+  ASSERT_TRUE(scene_file) << printed;
+  auto scene = nlohmann::json::parse(scene_file);
+  EXPECT_EQ(scene["weather"]["image"], "weather-after.png") << scene.dump();
 }
 
 TEST_F(DemoAuthoring, BadInputScriptIsAnInputError) {

@@ -72,9 +72,10 @@ TEST(InputScript, BadLinesNameTheFileAndLine) {
   EXPECT_EQ(message("1 button side down"), "s.txt:1: button wants left|right|middle down|up");
   EXPECT_EQ(message("1 move 3"), "s.txt:1: move wants X Y");
   EXPECT_EQ(message("1 jump"),
-            "s.txt:1: unknown event 'jump' (key, move, button, scroll, drop, preset NAME, print "
-            "panel)");
+            "s.txt:1: unknown event 'jump' (key, move, button, scroll, drop, preset, print, "
+            "save-weather, save-scene, brush)");
   EXPECT_NE(message("-1 key W down").find("frame number"), std::string::npos);
+  EXPECT_EQ(message("1 brush 0 10"), "s.txt:1: brush wants CHANNEL RADIUS STRENGTH SOFTNESS VALUE");
 }
 
 TEST(KeyBindings, EveryActionHasOneBindingAndEveryKeyOneAction) {

@@ -16,6 +16,7 @@
 
 #include "app/commands.h"
 #include "app/demo_input.h"
+#include "app/demo_painter.h"
 #include "app/demo_panels.h"
 #include "app/demo_state.h"
 #include "app/soak_script.h"
@@ -74,6 +75,9 @@ struct DemoGraph {
   ImageHandle swapchain;
   BufferHandle ldr, hdr;  // screenshot readbacks
   BufferHandle counters;  // the cloud pass's work, read back every frame
+  BufferHandle weather;   // the weather map (RGBA8), read back when the painter opens
+  VkExtent2D weather_size{};
+  bool read_weather = false;
   std::string key;
   uint32_t generation = 0;
   bool capture = false;  // this frame is saved as a screenshot
@@ -176,8 +180,11 @@ bool apply_test_hooks(GLFWwindow* w, uint64_t frame, TestHooks& hooks) {
 // Returns false (and restores the default scene) when the scene cannot be built.
 bool ensure_graph(Renderer& renderer, Window& window, UiLayer* ui, DemoState& state, DemoGraph& g) {
   const VkExtent2D extent = window.extent();
-  std::string key = structure_key(*state.live, uint32_t(state.view)) +
-                    std::to_string(extent.width) + "x" + std::to_string(extent.height);
+  const Painter& painter = state.painter;
+  std::string key =
+      structure_key(*state.live, uint32_t(state.view)) + std::to_string(extent.width) + "x" +
+      std::to_string(extent.height) +
+      (painter.painted ? " painted " + std::to_string(painter.painted_generation) : "");
   FrameRunner& runner = renderer.runner();
   if (runner.built() && key == g.key && g.generation == window.generation()) return true;
   runner.reset();
@@ -185,7 +192,8 @@ bool ensure_graph(Renderer& renderer, Window& window, UiLayer* ui, DemoState& st
                                .width = extent.width,
                                .height = extent.height,
                                .debug_view = uint32_t(state.view),
-                               .live = state.live};
+                               .live = state.live,
+                               .painted_weather = painter.painted};
   try {
     AssembledFrame a = renderer.assemble(settings);
     const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
@@ -200,6 +208,13 @@ bool ensure_graph(Renderer& renderer, Window& window, UiLayer* ui, DemoState& st
     add_readback_pass(a.graph, a.frame.hdr, g.hdr, [&g] { return g.capture; });
     g.counters = a.buffers.readback(a.graph, "counters", sizeof(gpu::CloudCounters));
     add_buffer_readback_pass(a.graph, a.frame.counters, g.counters);
+    // The weather map, for the painter to start from: copied only when it asks.
+    const ImageHandle weather{uint32_t(a.graph.find_resource("weather map"))};
+    const ImageDesc weather_desc = a.graph.resource(weather.index).image;
+    g.weather_size = {weather_desc.width, weather_desc.height};
+    g.weather = a.buffers.readback(a.graph, "weather map readback",
+                                   VkDeviceSize(weather_desc.width) * weather_desc.height * 4);
+    add_readback_pass(a.graph, weather, g.weather, [&g] { return g.read_weather; });
     runner.build(std::move(a.graph), std::move(a.buffers), {.timing = true},
                  [&](GpuGraph& gpu) { gpu.bind_import(g.swapchain, window.images()[0]); });
   } catch (const IoError& e) {
@@ -221,6 +236,7 @@ bool present_frame(Renderer& renderer, Window& window, UiLayer* ui, bool capture
   uint32_t index = 0;
   if (!window.acquire(index)) return false;
   g.capture = capture;
+  g.read_weather = state.painter.want_map;
   FrameRunner& runner = renderer.runner();
   runner.gpu().bind_import(g.swapchain, window.images()[index]);
   if (ui) ui->set_image_index(index);
@@ -231,6 +247,13 @@ bool present_frame(Renderer& renderer, Window& window, UiLayer* ui, bool capture
     if (state.timings.size() > DemoState::k_timing_history) state.timings.pop_front();
   }
   std::memcpy(&state.counters, runner.buffers()[g.counters].mapped(), sizeof state.counters);
+  if (g.read_weather) {
+    Rgba8Image map{g.weather_size.width, g.weather_size.height, {}};
+    map.pixels.resize(size_t(map.width) * map.height * 4);
+    std::memcpy(map.pixels.data(), runner.buffers()[g.weather].mapped(), map.pixels.size());
+    state.painter.canvas.reset(std::move(map));
+    state.painter.want_map = false;
+  }
   if (capture) {
     const VkExtent2D extent = window.extent();
     save_screenshot(state.shot.path, runner.buffers()[g.ldr], runner.buffers()[g.hdr], extent.width,
@@ -326,6 +349,14 @@ int run_demo(const DemoOptions& options) {
       for (const std::string& command : setup.script.apply(frame, input)) {
         if (command.rfind("preset ", 0) == 0) load_preset(state, command.substr(7));
         if (command == "print panel") state.print_panel = true;
+        if (command == "print painter") state.painter.print_rect = true;
+        if (command.rfind("save-weather ", 0) == 0) save_painted_weather(state, command.substr(13));
+        if (command.rfind("save-scene ", 0) == 0) save_scene_as(state, command.substr(11));
+        if (command.rfind("brush ", 0) == 0) {
+          Brush& b = state.painter.brush;
+          std::sscanf(command.c_str() + 6, "%d %f %f %f %f", &b.channel, &b.radius, &b.strength,
+                      &b.softness, &b.value);
+        }
       }
     }
     for (const std::string& path : input.dropped()) load_dropped_file(state, path);
@@ -357,9 +388,16 @@ int run_demo(const DemoOptions& options) {
     if (ui) {
       ui->new_frame(scripted ? &input : nullptr);
       draw_demo_ui(context, window, ui->scale(), state);
+      draw_painter(ui->scale(), state);
       ui->end_frame();
     }
     input.end_frame();
+    Painter& painter = state.painter;
+    if (painter.open && !painter.canvas.loaded()) painter.want_map = true;
+    if (painter.canvas.loaded() && painter.canvas.generation() != painter.painted_generation) {
+      painter.painted = std::make_shared<Rgba8Image>(painter.canvas.map());
+      painter.painted_generation = painter.canvas.generation();
+    }
     if (frame % 15 == 0) {
       char title[256];
       std::snprintf(title, sizeof title, "Nimbus - %s - %.1f ms", state.scene_name.c_str(),

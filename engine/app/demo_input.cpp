@@ -95,6 +95,8 @@ void handle_input(GLFWwindow* window, const InputDevice& in, InputFocus focus, f
     if (pressed(in, DemoAction::PauseTime)) state.paused = !state.paused;
     if (pressed(in, DemoAction::TogglePanel)) state.show_panel = !state.show_panel;
     if (pressed(in, DemoAction::ToggleHelp)) state.show_help = !state.show_help;
+    if (pressed(in, DemoAction::TogglePainter)) state.painter.open = !state.painter.open;
+    if (pressed(in, DemoAction::UndoPaint)) state.painter.canvas.undo();
     if (pressed(in, DemoAction::Screenshot)) state.shot.pending = true;
     if (pressed(in, DemoAction::PrintCamera)) {
       std::printf("%s\n", camera_json(live).c_str());

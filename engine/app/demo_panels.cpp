@@ -35,12 +35,7 @@ void draw_scene_section(DemoState& state) {
   tooltip("the shipped scenes; or drop a scene .json (or a weather .png/.exr) on the window");
   ImGui::InputText("file", state.save_path, sizeof state.save_path);
   if (ImGui::Button("Save as")) {
-    try {
-      save_scene_changes(*state.live, state.save_path);
-      std::fprintf(stderr, "saved %s\n", state.save_path);
-    } catch (const IoError& e) {
-      std::fprintf(stderr, "nimbus: %s\n", e.what());
-    }
+    save_scene_as(state, state.save_path);
   }
   tooltip("writes the keys that differ from the defaults");
   ImGui::SameLine();

@@ -10,6 +10,7 @@
 #include "io/scene.h"
 #include "shared/gpu_params.h"
 #include "timing/pass_timer.h"
+#include "ui/weather_canvas.h"
 
 namespace nimbus {
 
@@ -36,6 +37,28 @@ struct TimeOfDay {
   float rate_hps = 0.25f;  // hours per second, 0.01 to 4
 };
 
+// The weather-map painter (M): the canvas starts from a readback of the frame's weather map,
+// and once painted the frame uses `painted` instead of the scene's map.
+struct Painter {
+  bool open = false;
+  bool want_map = false;  // read the frame's weather map back into the canvas
+  WeatherCanvas canvas;
+  Brush brush;
+  int show = 3;                               // 0-2 one channel as grey, 3 all three as colour
+  std::shared_ptr<const Rgba8Image> painted;  // what the frame uses; null: the scene's map
+  uint64_t painted_generation = 0;            // the canvas generation `painted` holds
+  char path[512] = "weather-painted.png";
+  bool print_rect = false;  // test hook: print the painter's rectangles once drawn
+
+  // Forgets the canvas and the painted map (another scene was loaded).
+  void discard() {
+    canvas = {};
+    painted.reset();
+    painted_generation = 0;
+    want_map = open;
+  }
+};
+
 struct DemoState {
   std::shared_ptr<Scene> live;
   Scene defaults;          // what Reset returns to: the scene the demo was started with
@@ -53,6 +76,7 @@ struct DemoState {
   std::deque<FrameTiming> timings;  // the last k_timing_history frames, oldest first
   gpu::CloudCounters counters{};    // the last frame's cloud work
   bool print_panel = false;         // test hook: print the panel's rectangle once drawn
+  Painter painter;
   static constexpr size_t k_timing_history = 120;
 };
 
@@ -61,5 +85,13 @@ struct DemoState {
 // and keeps the scene when it cannot.
 void load_preset(DemoState& state, const std::string& name);
 void load_dropped_file(DemoState& state, const std::string& path);
+
+// The panel's Save as: the keys that differ from the defaults (ui/scene_changes.h) to `path`.
+// Prints a one-line error when it cannot.
+void save_scene_as(const DemoState& state, const std::string& path);
+
+// Saves the painter's canvas as PNG at `path` (atomically) and makes it the scene's
+// weather.image, so a saved scene refers to it. Prints a one-line error when it cannot.
+void save_painted_weather(DemoState& state, const std::string& path);
 
 }  // namespace nimbus

@@ -48,12 +48,13 @@ CloudTextureHandles add_noise_textures(RenderGraph& graph, const NoiseFiles& fil
 }
 
 CloudTextureHandles add_cloud_textures(RenderGraph& graph, const Scene& scene,
-                                       const NoiseFiles& files, HostBuffers& buffers) {
+                                       const NoiseFiles& files, HostBuffers& buffers,
+                                       const Rgba8Image* painted) {
   CloudTextureHandles t = add_noise_textures(graph, files, buffers);
-  if (scene.weather.image.empty()) {
+  if (scene.weather.image.empty() && !painted) {
     t.weather = add_weather_pass(graph, make_weather_params(scene, k_weather_size));
   } else {
-    Rgba8Image loaded = load_weather_image(scene.folder / scene.weather.image);
+    Rgba8Image loaded = painted ? *painted : load_weather_image(scene.folder / scene.weather.image);
     BufferHandle staging = buffers.upload(graph, "weather staging", loaded.pixels);
     t.weather = add_upload_pass(
         graph, "weather map",

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/scene.h"
+#include "io/texture_files.h"
 #include "passes/passes.h"
 #include "renderer/host_buffers.h"
 
@@ -28,9 +29,11 @@ NoiseFiles load_noise_files(const std::filesystem::path& dir);
 CloudTextureHandles add_noise_textures(RenderGraph& graph, const NoiseFiles& files,
                                        HostBuffers& buffers);
 
-// The noise volumes and the weather map. Throws IoError when the scene's weather image cannot be
-// read.
+// The noise volumes and the weather map: `painted` when given (the demo's weather-map painter),
+// else the scene's weather image or the generated map. Throws IoError when the scene's weather
+// image cannot be read.
 CloudTextureHandles add_cloud_textures(RenderGraph& graph, const Scene& scene,
-                                       const NoiseFiles& files, HostBuffers& buffers);
+                                       const NoiseFiles& files, HostBuffers& buffers,
+                                       const Rgba8Image* painted = nullptr);
 
 }  // namespace nimbus

@@ -7,6 +7,7 @@
 
 #include "graph/render_graph.h"
 #include "io/scene.h"
+#include "io/texture_files.h"
 #include "passes/passes.h"
 
 namespace nimbus {
@@ -20,6 +21,8 @@ struct FrameSettings {
   // camera and time); what the graph is built from (sizes, temporal on/off, exposure) from
   // `scene`.
   std::shared_ptr<const Scene> live;
+  // When set, the weather map instead of the scene's (the demo's painter).
+  std::shared_ptr<const Rgba8Image> painted_weather;
 };
 
 struct FrameGraph {

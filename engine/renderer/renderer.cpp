@@ -35,8 +35,8 @@ AssembledFrame Renderer::assemble(const FrameSettings& settings) {
 
 AssembledFrame Renderer::assemble(const FrameSettings& settings, HostBuffers buffers) {
   AssembledFrame a{{}, {}, std::move(buffers)};
-  CloudTextureHandles textures =
-      add_cloud_textures(a.graph, settings.scene, noise_files_, a.buffers);
+  CloudTextureHandles textures = add_cloud_textures(a.graph, settings.scene, noise_files_,
+                                                    a.buffers, settings.painted_weather.get());
   a.frame = build_frame_graph(a.graph, settings, textures);
   return a;
 }

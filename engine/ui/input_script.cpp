@@ -78,12 +78,22 @@ InputScript InputScript::parse(const std::string& text, const std::string& origi
     } else if (verb == "preset" && !rest.empty()) {
       e.kind = ScriptEvent::Command;
       e.text = "preset " + rest;
-    } else if (verb == "print" && rest == "panel") {
+    } else if (verb == "print" && (rest == "panel" || rest == "painter")) {
       e.kind = ScriptEvent::Command;
-      e.text = "print panel";
+      e.text = "print " + rest;
+    } else if ((verb == "save-weather" || verb == "save-scene") && !rest.empty()) {
+      e.kind = ScriptEvent::Command;
+      e.text = verb + " " + rest;
+    } else if (verb == "brush") {
+      float v[5];
+      if (!(args >> v[0] >> v[1] >> v[2] >> v[3] >> v[4]))
+        throw InputScriptError(where + "brush wants CHANNEL RADIUS STRENGTH SOFTNESS VALUE");
+      e.kind = ScriptEvent::Command;
+      e.text = "brush " + rest;
     } else {
-      throw InputScriptError(where + "unknown event '" + verb +
-                             "' (key, move, button, scroll, drop, preset NAME, print panel)");
+      throw InputScriptError(
+          where + "unknown event '" + verb +
+          "' (key, move, button, scroll, drop, preset, print, save-weather, save-scene, brush)");
     }
     script.events_.push_back(e);
   }

@@ -8,6 +8,10 @@
 // and demo commands no device has:
 //   FRAME preset NAME               (what choosing NAME in the preset combo does)
 //   FRAME print panel               (prints "panel: X Y W H" once the panel is drawn)
+//   FRAME print painter             (prints the painter's window and map rectangles)
+//   FRAME save-weather PATH         (the painter's Save map, to PATH)
+//   FRAME save-scene PATH           (the panel's Save as, to PATH)
+//   FRAME brush CHANNEL RADIUS STRENGTH SOFTNESS VALUE   (the painter's brush sliders)
 // Blank lines and lines starting with # are skipped. A bad line is an error naming it.
 #pragma once
 

@@ -7,21 +7,25 @@
 
 namespace nimbus {
 
+// Held: the Fly* keys, Faster (x10 speed), Slower (x0.1); mouse drags: Look, MoveSun; the rest
+// act once when pressed.
 enum class DemoAction {
   FlyForward,
   FlyBack,
   FlyLeft,
   FlyRight,
   FlyUp,
-  FlyDown,  // held
+  FlyDown,
   Faster,
-  Slower,  // held: x10, x0.1 fly speed
+  Slower,
   Look,
-  MoveSun,  // mouse drags
+  MoveSun,
   Orbit,
   PauseTime,
   TogglePanel,
   ToggleHelp,
+  TogglePainter,
+  UndoPaint,
   PrintCamera,
   Screenshot,
   Quit,  // pressed
