@@ -10,8 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <deque>
-#include <map>
 #include <optional>
 
 #include "app/commands.h"

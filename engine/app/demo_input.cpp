@@ -45,6 +45,17 @@ std::string camera_json(const Scene& scene) {
   return doc.dump(2);
 }
 
+void set_orbit(DemoState& state, bool on) {
+  if (on && !state.orbit.on) {  // circle the point `distance` ahead
+    const Scene& live = *state.live;
+    const glm::vec3 forward = compass_direction(live.camera.yaw_deg, 0);
+    state.orbit.pivot_east_km = live.camera.east_km + forward.x * state.orbit.distance_m / 1000.0f;
+    state.orbit.pivot_north_km =
+        live.camera.north_km - forward.z * state.orbit.distance_m / 1000.0f;
+  }
+  state.orbit.on = on;
+}
+
 void handle_input(GLFWwindow* window, const InputDevice& in, InputFocus focus, float dt,
                   bool advance_time, DemoState& state) {
   Scene& live = *state.live;
@@ -82,16 +93,7 @@ void handle_input(GLFWwindow* window, const InputDevice& in, InputFocus focus, f
       live.camera.north_km -= move.z * speed * dt / 1000.0f;
     }
     live.camera.altitude_m = std::clamp(live.camera.altitude_m + up * speed * dt, 0.0f, 12000.0f);
-    if (pressed(in, DemoAction::Orbit)) {
-      state.orbit.on = !state.orbit.on;
-      if (state.orbit.on) {  // circle the point `distance` ahead
-        const glm::vec3 forward = compass_direction(live.camera.yaw_deg, 0);
-        state.orbit.pivot_east_km =
-            live.camera.east_km + forward.x * state.orbit.distance_m / 1000.0f;
-        state.orbit.pivot_north_km =
-            live.camera.north_km - forward.z * state.orbit.distance_m / 1000.0f;
-      }
-    }
+    if (pressed(in, DemoAction::Orbit)) set_orbit(state, !state.orbit.on);
     if (pressed(in, DemoAction::PauseTime)) state.paused = !state.paused;
     if (pressed(in, DemoAction::TogglePanel)) state.show_panel = !state.show_panel;
     if (pressed(in, DemoAction::ToggleHelp)) state.show_help = !state.show_help;

@@ -20,6 +20,9 @@ struct InputFocus {
 void handle_input(GLFWwindow* window, const InputDevice& input, InputFocus focus, float dt,
                   bool advance_time, DemoState& state);
 
+// Orbit on (about the point the orbit's distance ahead of the camera) or off.
+void set_orbit(DemoState& state, bool on);
+
 // The camera as a scene file's "camera" object, for pasting into a scene.
 std::string camera_json(const Scene& scene);
 

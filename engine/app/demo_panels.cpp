@@ -39,7 +39,10 @@ void draw_scene_section(DemoState& state) {
   }
   tooltip("writes the keys that differ from the defaults");
   ImGui::SameLine();
-  if (ImGui::Button("Reset")) *state.live = state.defaults;
+  if (ImGui::Button("Reset")) {
+    *state.live = state.defaults;
+    state.painter.discard();
+  }
   tooltip("back to the scene the demo started with");
   ImGui::SameLine();
   if (ImGui::Button("Screenshot")) state.shot.pending = true;
@@ -66,7 +69,8 @@ void draw_camera_section(DemoState& state) {
   ImGui::SliderFloat("fly speed (m/s)", &state.fly_speed_mps, 1.0f, 20000.0f, "%.0f",
                      ImGuiSliderFlags_Logarithmic);
   tooltip("WASD, E/Q up and down; Shift x10, Ctrl x0.1");
-  ImGui::Checkbox("orbit (O)", &state.orbit.on);
+  bool orbit = state.orbit.on;
+  if (ImGui::Checkbox("orbit (O)", &orbit)) set_orbit(state, orbit);
   ImGui::SliderFloat("orbit distance (m)", &state.orbit.distance_m, 200.0f, 50000.0f, "%.0f",
                      ImGuiSliderFlags_Logarithmic);
   ImGui::SliderFloat("orbit rate (degrees/s)", &state.orbit.rate_dps, -90.0f, 90.0f, "%.1f");
