@@ -97,8 +97,10 @@ void draw_timing_section(DemoState& state) {
   for (const FrameTiming& t : state.timings)
     peak = std::max(peak, t.gpu_ms), mean_total += t.gpu_ms;
   mean_total /= double(state.timings.size());
-  ImGui::Text("frame %.2f ms GPU (mean %.2f over %zu)", last.gpu_ms, mean_total,
-              state.timings.size());
+  ImGui::Text("GPU frame %.1f ms, mean %.1f", last.gpu_ms, mean_total);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("over the last %zu frames; the columns stack each pass's time",
+                      state.timings.size());
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float width = ImGui::GetContentRegionAvail().x, height = ImGui::GetFontSize() * 5;
   ImDrawList* draw = ImGui::GetWindowDrawList();
@@ -118,6 +120,7 @@ void draw_timing_section(DemoState& state) {
     }
   }
   ImGui::Dummy(ImVec2(width, height));
+  ImGui::TextDisabled("%-20s %7s %7s", "pass (ms)", "last", "mean");
   for (const PassTiming& p : last.passes) {
     double sum = 0;
     size_t n = 0;
@@ -128,12 +131,12 @@ void draw_timing_section(DemoState& state) {
         ("##" + p.name).c_str(), ImGui::ColorConvertU32ToFloat4(pass_colour(p.pass, passes)),
         ImGuiColorEditFlags_NoTooltip, ImVec2(ImGui::GetFontSize(), ImGui::GetFontSize()));
     ImGui::SameLine();
-    ImGui::Text("%-20s %7.2f  mean %7.2f ms", p.name.c_str(), p.gpu_ms, n ? sum / double(n) : 0.0);
+    ImGui::Text("%-18.18s %7.2f %7.2f", p.name.c_str(), p.gpu_ms, n ? sum / double(n) : 0.0);
   }
   const gpu::CloudCounters& c = state.counters;
-  ImGui::Text("rays %u  steps %u", c.rays, c.steps);
-  ImGui::Text("samples: density %u, cheap %u, light %u", c.density_samples, c.cheap_samples,
-              c.light_samples);
+  ImGui::Text("rays %u, steps %u", c.rays, c.steps);
+  ImGui::Text("density samples %u", c.density_samples);
+  ImGui::Text("cheap samples %u, light %u", c.cheap_samples, c.light_samples);
 }
 
 void draw_help(float scale, DemoState& state) {
