@@ -38,7 +38,8 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
                                               BufferHandle counters,
                                               std::optional<ImageHandle> light_volume,
                                               const CloudAtmosphere& atmosphere, uint32_t width,
-                                              uint32_t height, uint32_t block) {
+                                              uint32_t height, uint32_t block,
+                                              bool flat_bases = false) {
   const uint32_t w = (width + block - 1) / block, h = (height + block - 1) / block;
   const ImageDesc desc{.width = w, .height = h, .format = VK_FORMAT_R16G16B16A16_SFLOAT};
   const std::string suffix = block == 1 ? "" : block == 2 ? " (quarter)" : " (1/16)";
@@ -48,7 +49,10 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
                          {.width = w, .height = h, .format = VK_FORMAT_R32_SFLOAT}),
       graph.create_image("cloud debug" + suffix, desc)};
   PassBuilder pass = graph.add_pass("cloud trace" + suffix);
-  pass.shader(light_volume ? "clouds_light_volume" : "clouds")
+  // flat_bases (tests): the march without the base-darkening term, clouds_flat_bases.comp.
+  pass.shader(light_volume ? "clouds_light_volume"
+              : flat_bases ? "clouds_flat_bases"
+                           : "clouds")
       .uniform_read(frame_params)
       .sampled_read(textures.base, SamplerKind::LinearRepeat)
       .sampled_read(textures.detail, SamplerKind::LinearRepeat)

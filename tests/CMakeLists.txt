@@ -111,3 +111,5 @@ add_test(NAME Layers.VkIncludesItself
 add_test(NAME Layers.GpuFreeTestsLinkNoWindowOrUiLibrary
   COMMAND sh -c "nm -C \"$1\" | grep -q 'ImGui::' && ! nm -C \"$2\" \"$3\" | grep -E 'ImGui::| glfw'"
           sh $<TARGET_FILE:scene_panel_test> $<TARGET_FILE:graph_plan_test> $<TARGET_FILE:scene_test>)
+nimbus_test(reference_test GPU LAYERS renderer SOURCES reference_test.cpp)
+nimbus_test(reference_cli_test GPU RUNS_BINARY LAYERS io SOURCES reference_cli_test.cpp)

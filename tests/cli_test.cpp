@@ -295,7 +295,7 @@ TEST(Cli, UnknownCommandListsEveryCommand) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output,
             "nimbus: unknown command 'frobnicate'; commands: render, profile, bench, demo, "
-            "bake-noise, compare, devices, scene-keys\n");
+            "bake-noise, compare, reference, devices, scene-keys\n");
 }
 
 TEST(Cli, HelpExitsZero) {

@@ -14,6 +14,7 @@
 #include "passes/noise_bake_pass.h"
 #include "passes/weather_pass.h"
 #include "renderer/frame_graph.h"
+#include "renderer/reference.h"
 #include "renderer/renderer.h"
 
 namespace nimbus {
@@ -136,6 +137,33 @@ TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
                          fetch_probe_params(16, 8, true, 128));
     EXPECT_EQ(check_shaders(graph, &shaders::reflection), graph.passes().size());
     for (const PassDecl& pass : graph.passes()) used.insert(pass.shader);
+  }
+  // The march without the base darkening (the reference test's flat_bases).
+  {
+    RenderGraph graph;
+    CloudTextureHandles textures;
+    add_noise_bake_passes(graph, textures);
+    textures.weather = add_weather_pass(graph, gpu::WeatherParams{.size = 512});
+    FrameSettings settings{.scene = default_scene(), .width = 32, .height = 18};
+    settings.flat_bases = true;
+    build_frame_graph(graph, settings, textures);
+    size_t with_shader = 0;
+    for (const PassDecl& pass : graph.passes())
+      if (!pass.shader.empty()) ++with_shader, used.insert(pass.shader);
+    EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
+  }
+  // The path-traced reference's graph (nimbus reference).
+  {
+    RenderGraph graph;
+    CloudTextureHandles textures;
+    add_noise_bake_passes(graph, textures);
+    textures.weather = add_weather_pass(graph, gpu::WeatherParams{.size = 512});
+    add_reference_passes(graph, {.scene = default_scene(), .width = 32, .height = 18}, textures);
+    size_t with_shader = 0;
+    for (const PassDecl& pass : graph.passes())
+      if (!pass.shader.empty()) ++with_shader, used.insert(pass.shader);
+    EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
+    EXPECT_GE(graph.find_pass("reference"), 0);
   }
   // Together the graphs use every shader Nimbus ships, so every shader was checked.
   std::set<std::string> all;

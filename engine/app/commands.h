@@ -88,6 +88,24 @@ struct CompareOptions {
   double min_psnr = -1;          // exit 1 below this (dB), when >= 0
 };
 
+// nimbus reference: the path-traced reference (renderer/reference.h).
+constexpr uint32_t k_max_reference_spp = 1u << 20;
+struct ReferenceOptions {
+  GpuOptions gpu;
+  std::string scene;
+  std::string noise;
+  uint32_t width = 160;
+  uint32_t height = 90;
+  uint32_t spp = 64;          // samples a pixel this run adds
+  uint32_t max_bounces = 64;  // scattering events a path may have (1: single scattering)
+  std::string out = "reference.exr";
+  std::string resume;         // a reference EXR to add the samples to
+  std::string png;            // also write the tonemapped picture here, when given
+  float furnace = 0;          // > 0: white-furnace test mode, uniform environment of this radiance
+  bool no_sky_light = false;  // only the sun lights scattered paths
+  std::vector<std::string> sets;
+};
+
 struct DemoOptions {
   GpuOptions gpu;
   std::string scene;
@@ -109,6 +127,7 @@ int run_demo(const DemoOptions& options);
 int run_profile(const ProfileOptions& options);
 int run_bench(const BenchOptions& options);
 int run_compare(const CompareOptions& options);
+int run_reference(const ReferenceOptions& options);
 
 // A scene file, or the name of a shipped scene (empty: the default), then `--set` overrides;
 // the files the scene names are checked too (check_scene_files).

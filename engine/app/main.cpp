@@ -236,6 +236,37 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--min-psnr", compare.min_psnr, "exit 1 when the PSNR is below this (dB)")
       ->check(CLI::NonNegativeNumber);
 
+  ReferenceOptions reference;
+  CLI::App* reference_cmd = app.add_subcommand(
+      "reference", "path-trace the scene's clouds (the ground truth of the real-time model)");
+  reference_cmd->add_option("--scene", reference.scene, "scene JSON file or shipped scene name");
+  add_size_options(*reference_cmd, reference.width, reference.height, "image");
+  reference_cmd->add_option("--spp", reference.spp, "samples a pixel to add")
+      ->check(whole_number(1, k_max_reference_spp))
+      ->capture_default_str();
+  reference_cmd
+      ->add_option("--max-bounces", reference.max_bounces,
+                   "scattering events a path may have (1: single scattering)")
+      ->check(whole_number(1, 1024))
+      ->capture_default_str();
+  reference_cmd->add_option("--out", reference.out, "linear float .exr with its sample count")
+      ->capture_default_str();
+  reference_cmd->add_option("--png", reference.png,
+                            "also write the picture tonemapped as `render` shows it (.png)");
+  reference_cmd->add_option("--resume", reference.resume,
+                            "a reference .exr of the same scene to add the samples to");
+  reference_cmd->add_option("--noise", reference.noise,
+                            "folder of noise volumes saved by bake-noise");
+  reference_cmd
+      ->add_option("--white-furnace", reference.furnace,
+                   "test mode: no sun, sky or air, albedo 1, a uniform environment of this "
+                   "radiance (every path must return it)")
+      ->check(CLI::Range(1e-3f, 1e3f));
+  reference_cmd->add_flag("--no-sky-light", reference.no_sky_light,
+                          "only the sun lights the clouds (the sky still shows behind them)");
+  add_set_option(*reference_cmd, reference.sets, "after the scene file");
+  add_gpu_options(*reference_cmd, reference.gpu);
+
   GpuOptions devices;
   CLI::App* devices_cmd =
       app.add_subcommand("devices", "list Vulkan devices and the one Nimbus picks");
@@ -282,6 +313,7 @@ int main(int argc, char** argv) {
     if (profile_cmd->parsed()) return run_profile(profile);
     if (bench_cmd->parsed()) return run_bench(bench);
     if (compare_cmd->parsed()) return run_compare(compare);
+    if (reference_cmd->parsed()) return run_reference(reference);
     if (devices_cmd->parsed()) return run_devices(devices);
     if (keys_cmd->parsed()) {
       std::printf("%s", scene_keys_markdown().c_str());

@@ -96,6 +96,12 @@ class Renderer {
   const PersistentStore& store() const { return store_; }
   // Host buffers for a graph of one's own run on runner() (the fetch-rate probe).
   HostBuffers host_buffers() { return HostBuffers(context_, allocator_); }
+  // The scene's cloud textures in a graph of one's own (the path-traced reference), from this
+  // renderer's noise; throws IoError when the scene's weather image cannot be read.
+  CloudTextureHandles add_textures(RenderGraph& graph, const Scene& scene, HostBuffers& buffers) {
+    return add_cloud_textures(graph, scene, noise_files_, buffers);
+  }
+  const Context& context() const { return context_; }
 
  private:
   RenderResult execute(const RenderRequest& request, const ProgressFn& progress,

@@ -1,5 +1,7 @@
-// The cloud trace's shader body, compiled twice: clouds.comp (the light cone per step) and
-// clouds_light_volume.comp (NIMBUS_LIGHT_VOLUME: the cone read from the light volume).
+// The cloud trace's shader body, compiled three times: clouds.comp (the light cone per step),
+// clouds_light_volume.comp (NIMBUS_LIGHT_VOLUME: the cone read from the light volume) and
+// clouds_flat_bases.comp (NIMBUS_FLAT_BASES: without the height term that darkens cloud bases,
+// for the single-scattering comparison with the path-traced reference; tests only).
 #ifndef NIMBUS_CLOUD_TRACE_GLSL
 #define NIMBUS_CLOUD_TRACE_GLSL
 #include "shared/gpu_params.h"
@@ -149,6 +151,9 @@ void main() {
         energy += f.light.multiple_scattering * multiple_scattering(tau_light);
         // Bases get less in-scattered light than tops (Schneider 2017's height term).
         float vertical = pow(saturate(remap(s.h, 0.07, 0.24, 0.25, 1.0)), 0.8);
+#ifdef NIMBUS_FLAT_BASES
+        vertical = 1.0;  // clouds_flat_bases.comp: for the comparison with the path tracer
+#endif
         vec3 ambient = ambient_at(ambient_bottom, ambient_top, s.h, sunlight);
         vec3 radiance = (sun_at(world, sunlight) * energy * vertical + ambient) / absorb;
         float step_transmittance = exp(-sigma_t * dt);

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Renders docs/quality/: for each scene of the error figure, the real-time frame (16 frames of
+# the temporal pipeline, god rays off: the reference has none) and the path-traced reference
+# at the same size, the false-colour difference (display space), and one table row of the
+# numbers `nimbus compare` prints, with the reference's time. Needs ImageMagick's convert for
+# the side-by-side strips.
+# Usage: scripts/quality-figure.sh [build-dir] [spp] [width] [height]   (build, 128, 160, 90)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+nimbus="${1:-build}/nimbus"
+spp="${2:-128}" width="${3:-160}" height="${4:-90}"
+[ -x "$nimbus" ] || { echo "quality-figure: no $nimbus; build first" >&2; exit 2; }
+out=docs/quality
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$out"
+"$nimbus" bake-noise --out "$work" 2>/dev/null
+size="--width $width --height $height"
+echo "| scene | PSNR linear (dB) | PSNR display (dB) | mean relative luminance error | mean abs log-luminance error | reference time (s) |"
+echo "|---|---|---|---|---|---|"
+for scene in ${SCENES:-cumulus toward-sun rain sunset stratocumulus}; do
+  "$nimbus" render --noise "$work" --scene "$scene" $size --frames 16 --no-god-rays \
+    --out "$work/$scene-rt.exr" 2>/dev/null
+  "$nimbus" render --noise "$work" --scene "$scene" $size --frames 16 --no-god-rays \
+    --out "$out/$scene-realtime.png" 2>/dev/null
+  start=$(date +%s.%N)
+  "$nimbus" reference --noise "$work" --scene "$scene" $size --spp "$spp" \
+    --out "$work/$scene-ref.exr" --png "$out/$scene-reference.png" 2>/dev/null
+  seconds=$(echo "$(date +%s.%N) - $start" | bc)
+  linear=$("$nimbus" compare "$work/$scene-ref.exr" "$work/$scene-rt.exr")
+  display=$("$nimbus" compare "$work/$scene-ref.exr" "$work/$scene-rt.exr" --space display \
+    --diff "$out/$scene-diff.png")
+  value() { sed -n "s/^$1: \([-0-9.e+inf]*\).*/\1/p"; }
+  echo "| $scene | $(value PSNR <<<"$linear") | $(value PSNR <<<"$display") |" \
+       "$(value 'mean relative luminance error' <<<"$linear") |" \
+       "$(value 'mean abs log-luminance error' <<<"$linear") | $(printf %.0f "$seconds") |"
+  echo "$display" | grep '^diff:' > "$out/$scene-diff.txt"
+  convert "$out/$scene-realtime.png" "$out/$scene-reference.png" "$out/$scene-diff.png" +append \
+    -filter point -resize 300% "$out/$scene-strip.png"
+done
