@@ -16,25 +16,26 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
 "$nimbus" bake-noise --out "$work" 2>/dev/null
 size="--width $width --height $height"
-echo "| scene | PSNR linear (dB) | PSNR display (dB) | mean relative luminance error | mean abs log-luminance error | reference time (s) |"
-echo "|---|---|---|---|---|---|"
+echo "| scene | PSNR linear (dB) | PSNR display (dB) | mean relative luminance error | mean abs log-luminance error | difference white at (display) | reference time (s) |"
+echo "|---|---|---|---|---|---|---|"
 for scene in ${SCENES:-cumulus toward-sun rain sunset stratocumulus}; do
   "$nimbus" render --noise "$work" --scene "$scene" $size --frames 16 --no-god-rays \
     --out "$work/$scene-rt.exr" 2>/dev/null
   "$nimbus" render --noise "$work" --scene "$scene" $size --frames 16 --no-god-rays \
-    --out "$out/$scene-realtime.png" 2>/dev/null
+    --out "$work/$scene-realtime.png" 2>/dev/null
   start=$(date +%s.%N)
   "$nimbus" reference --noise "$work" --scene "$scene" $size --spp "$spp" \
-    --out "$work/$scene-ref.exr" --png "$out/$scene-reference.png" 2>/dev/null
+    --out "$work/$scene-ref.exr" --png "$work/$scene-reference.png" 2>/dev/null
   seconds=$(echo "$(date +%s.%N) - $start" | bc)
   linear=$("$nimbus" compare "$work/$scene-ref.exr" "$work/$scene-rt.exr")
   display=$("$nimbus" compare "$work/$scene-ref.exr" "$work/$scene-rt.exr" --space display \
-    --diff "$out/$scene-diff.png")
+    --diff "$work/$scene-diff.png")
   value() { sed -n "s/^$1: \([-0-9.e+inf]*\).*/\1/p"; }
   echo "| $scene | $(value PSNR <<<"$linear") | $(value PSNR <<<"$display") |" \
        "$(value 'mean relative luminance error' <<<"$linear") |" \
-       "$(value 'mean abs log-luminance error' <<<"$linear") | $(printf %.0f "$seconds") |"
-  echo "$display" | grep '^diff:' > "$out/$scene-diff.txt"
-  convert "$out/$scene-realtime.png" "$out/$scene-reference.png" "$out/$scene-diff.png" +append \
-    -filter point -resize 300% "$out/$scene-strip.png"
+       "$(value 'mean abs log-luminance error' <<<"$linear") |" \
+       "$(sed -n 's/.*white = error \([0-9.e+-]*\) or more.*/\1/p' <<<"$display") |" \
+       "$(printf %.0f "$seconds") |"
+  convert "$work/$scene-realtime.png" "$work/$scene-reference.png" "$work/$scene-diff.png" +append \
+    +repage -filter point -resize 300% +repage "$out/$scene-strip.png"
 done
