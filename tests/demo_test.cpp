@@ -70,7 +70,7 @@ TEST(DemoCommand, IsListedWithTheOtherCommandsForAMistypedOne) {
   std::string out;
   EXPECT_EQ(run(std::string(NIMBUS_BINARY) + " dmeo", &out), 2) << out;
   EXPECT_NE(out.find("unknown command 'dmeo'; commands: render, profile, bench, demo, bake-noise, "
-                     "compare, devices, scene-keys"),
+                     "compare, reference, devices, scene-keys"),
             std::string::npos)
       << out;
 }
