@@ -1,5 +1,6 @@
 // The aerial-perspective froxels (atmosphere_aerial.comp): the air's light and transmittance in
-// front of each distance over the camera's frustum, per frame; the cloud trace fades with it.
+// front of each distance over the camera's frustum, per frame, in the clouds' shadow (the
+// cloud shadow map); the cloud trace fades with it.
 // One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
 // and calls it; docs/adding-a-pass.md walks through a new one.
 #pragma once
@@ -13,7 +14,8 @@ namespace nimbus {
 inline constexpr uint32_t k_aerial_size = 32;
 
 inline ImageHandle add_aerial_perspective_pass(RenderGraph& graph, BufferHandle frame_params,
-                                               const AtmosphereLuts& luts) {
+                                               const AtmosphereLuts& luts,
+                                               ImageHandle cloud_shadow_map) {
   ImageHandle aerial =
       graph.create_image("aerial perspective", {.width = k_aerial_size,
                                                 .height = k_aerial_size,
@@ -25,6 +27,7 @@ inline ImageHandle add_aerial_perspective_pass(RenderGraph& graph, BufferHandle 
       .sampled_read(luts.transmittance)
       .sampled_read(luts.multiscatter)
       .storage_write(aerial)
+      .sampled_read(cloud_shadow_map)  // cloud_shadow_pass.h: the clouds shade the air
       .execute([=](PassContext& ctx) {
         // One invocation per froxel column: it walks the slices front to back.
         ctx.dispatch(PassContext::groups(k_aerial_size, NIMBUS_TILE),

@@ -1,4 +1,4 @@
-// Composite: clouds over sky plus god rays, or a debug view.
+// Composite: clouds over the sky less the shadowed air (god rays), or a debug view.
 // One pass a file, header only: the frame assembly (renderer/frame_graph.cpp) includes the file
 // and calls it; docs/adding-a-pass.md walks through a new one.
 #pragma once
@@ -8,12 +8,10 @@
 
 namespace nimbus {
 
-// Full-resolution clouds over sky plus god rays, or a debug view, into a new HDR image.
+// Full-resolution clouds over the sky less the shadowed air, or a debug view, into a new HDR image.
 inline ImageHandle add_composite_pass(RenderGraph& graph, ImageHandle sky, ImageHandle clouds,
                                       ImageHandle god_rays, ImageHandle cloud_debug,
-                                      const CloudTextureHandles& textures, uint32_t debug_view,
-                                      glm::vec3 god_ray_color, ImageHandle sky_irradiance,
-                                      bool auto_exposure) {
+                                      const CloudTextureHandles& textures, uint32_t debug_view) {
   const ImageDesc desc = graph.resource(sky.index).image;
   ImageHandle hdr = graph.create_image("composite", desc);
   graph.add_pass("composite")
@@ -27,10 +25,8 @@ inline ImageHandle add_composite_pass(RenderGraph& graph, ImageHandle sky, Image
       .sampled_read(textures.detail, SamplerKind::LinearRepeat)
       .sampled_read(textures.weather, SamplerKind::LinearRepeat)
       .storage_write(hdr)
-      .sampled_read(sky_irradiance)  // sky_irradiance_pass.h: the sky's brightness
       .execute([=](PassContext& ctx) {
-        gpu::CompositeParams p{glm::vec4(god_ray_color, auto_exposure ? 1.0f : 0.0f), desc.width,
-                               desc.height, debug_view, 0};
+        gpu::CompositeParams p{desc.width, desc.height, debug_view, 0};
         ctx.dispatch(p, PassContext::groups(desc.width, NIMBUS_TILE),
                      PassContext::groups(desc.height, NIMBUS_TILE));
       });

@@ -15,7 +15,7 @@ namespace nimbus {
 inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
                                 const CloudTextureHandles& textures, ImageHandle sky_view,
                                 const AtmosphereLuts& luts, ImageHandle sky_irradiance,
-                                uint32_t width, uint32_t height) {
+                                ImageHandle cloud_shadow_map, uint32_t width, uint32_t height) {
   ImageHandle sky = graph.create_image(
       "sky", {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   graph.add_pass("sky")
@@ -26,6 +26,7 @@ inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
       .sampled_read(sky_view)
       .sampled_read(luts.transmittance)
       .sampled_read(sky_irradiance)
+      .sampled_read(cloud_shadow_map)  // cloud_shadow_pass.h: shadows on the ground
       .execute([=](PassContext& ctx) {
         ctx.dispatch(PassContext::groups(width, NIMBUS_TILE),
                      PassContext::groups(height, NIMBUS_TILE));

@@ -2,7 +2,9 @@
 // Aerial-perspective froxels: over the camera's frustum (x, y = screen, z = distance, slice w
 // at march.max_distance * w^2), the light the air scatters toward the camera in front of that
 // distance (rgb, per unit of sunlight in space) and the mean transmittance of the path (a). The
-// cloud trace fades its clouds with it. Per frame.   [Hillaire 2020, section 5.4]
+// sunlight on the air is shadowed by the clouds (the cloud shadow map), so under an overcast the
+// air glows no more around the sun than the clouds let it. The cloud trace fades its clouds with
+// it. Per frame.   [Hillaire 2020, section 5.4]
 #include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
@@ -10,9 +12,22 @@ layout(set = 0, binding = 0) uniform Frame { FrameParams f; };
 layout(set = 0, binding = 1) uniform sampler2D transmittance_lut;
 layout(set = 0, binding = 2) uniform sampler2D multiscatter_lut;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image3D aerial_out;
+layout(set = 0, binding = 4) uniform sampler2D cloud_shadow_map;
+
+// integrate_scattering (shared/atmosphere.glsl) shades its sunlight with this.
+#define NIMBUS_CLOUD_SHADOWED_SCATTERING
+float scattering_cloud_shadow(vec3 p_km);
 
 #include "shared/atmosphere.glsl"
+#include "shared/cloud_shadow.glsl"
 #include "shared/sky.glsl"
+
+// The cloud shadow at a point of the atmosphere's frame (km from the planet's centre), back in
+// the cloud model's frame (atmosphere_position's inverse).
+float scattering_cloud_shadow(vec3 p_km) {
+  vec3 camera_km = vec3(0.0, camera_radius_km(), 0.0);
+  return cloud_shadow(cloud_shadow_map, f.camera.position + (p_km - camera_km) * 1e3);
+}
 
 void main() {
   ivec3 size = imageSize(aerial_out);

@@ -1,30 +1,25 @@
 #version 460
-// Composite: full-resolution clouds (premultiplied) over the sky, plus god rays, in linear HDR.
+// Composite: full-resolution clouds (premultiplied) over the sky, less the sunlit air the cloud
+// shadows take away (god rays, volumetric), in linear HDR.
 // In a debug view, the view's picture instead, in [0, 1] (the tonemap pass then only
 // sRGB-encodes it).   [3.2.2, 6.2.3]
-#include "shared/atmosphere.glsl"
+#include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
 layout(set = 0, binding = 0) uniform sampler2D sky;
 layout(set = 0, binding = 1) uniform sampler2D clouds;
-layout(set = 0, binding = 2) uniform sampler2D god_rays;     // half resolution
+layout(set = 0, binding = 2) uniform sampler2D god_rays;     // half resolution, shadowed air
 layout(set = 0, binding = 3) uniform sampler2D cloud_debug;  // trace resolution
 layout(set = 0, binding = 4) uniform sampler3D base_noise;
 layout(set = 0, binding = 5) uniform sampler3D detail_noise;
 layout(set = 0, binding = 6) uniform sampler2D weather_map;
 layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D hdr;
-layout(set = 0, binding = 8) uniform sampler2D sky_irradiance;  // 2 x 1, per unit of sunlight
 layout(push_constant) uniform Push { CompositeParams p; };
 
 // Cold-to-hot colour ramp for the step-count heat map.
 vec3 heat(float x) {
   x = clamp(x, 0.0, 1.0);
   return clamp(vec3(1.5 * x - 0.25, 1.5 - abs(2.0 * x - 1.0) * 1.5, 1.0 - 2.0 * x) * 1.2, 0.0, 1.0);
-}
-
-// The auto-exposure's gain (shared/atmosphere.h) when god_ray_color.w says it is on.
-float god_ray_gain() {
-  return p.god_ray_color.w == 0.0 ? 1.0 : sky_exposure_gain(sky_irradiance);
 }
 
 void main() {
@@ -55,10 +50,14 @@ void main() {
     case NIMBUS_VIEW_STEPS: color = heat(debug.b / 256.0); break;
     case NIMBUS_VIEW_LIGHT_DENSITY: color = vec3(1.0 - exp(-debug.a * 0.5)); break;
     default:
-      // The sky and clouds are exposed already (shared/sky.glsl, exposed_sunlight); the god
-      // rays' colour is the sunlight at the camera, so they take the same auto-exposure here.
-      color = texelFetch(sky, pixel, 0).rgb * (1.0 - cloud.a) + cloud.rgb +
-              textureLod(god_rays, uv, 0.0).r * p.god_ray_color.rgb * god_ray_gain();
+      // Sky, ground and god rays are exposed already (shared/sky.glsl, exposed_sunlight). The
+      // shadowed air is taken from the sky the clouds leave visible (the clouds' own air is
+      // shadowed in the aerial perspective). At most 3/4 of each channel: on grazing rays near
+      // the horizon the half-resolution march and the sky-view LUT's texels disagree, and an
+      // uncapped difference left only the blue there.
+      vec3 background = texelFetch(sky, pixel, 0).rgb;
+      background -= min(textureLod(god_rays, uv, 0.0).rgb, 0.75 * background);
+      color = background * (1.0 - cloud.a) + cloud.rgb;
       break;
   }
   imageStore(hdr, pixel, vec4(color, 1.0));

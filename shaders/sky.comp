@@ -1,6 +1,6 @@
 #version 460
 // Sky pass: the sky from the sky-view LUT, the sun disc through the atmosphere, the ground
-// below the horizon (in the LUT too), and the cirrus layer (a 2D texture high above the
+// below the horizon (in the LUT too) with the clouds' shadows on it, and the cirrus layer (a 2D texture high above the
 // volumetric clouds, drawn behind them).   [5.4, 5.7; Hillaire 2020]
 #include "shared/gpu_params.h"
 
@@ -11,8 +11,39 @@ layout(set = 0, binding = 2, rgba16f) uniform writeonly image2D sky_out;
 layout(set = 0, binding = 3) uniform sampler2D sky_view;           // sky view lut
 layout(set = 0, binding = 4) uniform sampler2D transmittance_lut;  // transmittance lut
 layout(set = 0, binding = 5) uniform sampler2D sky_irradiance;     // 2 x 1: cloud bottom, top
+layout(set = 0, binding = 6) uniform sampler2D cloud_shadow_map;   // cloud_shadow.comp
 
+#include "shared/cloud_shadow.glsl"
 #include "shared/sky.glsl"
+
+// The ground's light beyond what the sky-view LUT holds (its ground term, shared/atmosphere.glsl,
+// is the ground sunlit everywhere), seen through the air in front: less the sunlight the clouds'
+// shadows keep from it, plus the sky's light on it (the LUT has none; a flat ground sees the
+// upper half of the sphere the sky irradiance averages, so about 2 pi times that mean radiance).
+// Zero where the ray misses the ground.
+vec3 ground_light(vec3 dir, float sunlight) {
+  vec2 hit = ray_sphere(f.camera.altitude_m, dir.y, 0.0);
+  if (dir.y >= 0.0 || hit.x > hit.y) return vec3(0.0);
+  vec3 ground = f.camera.position + dir * (hit.x > 0.0 ? hit.x : hit.y);
+  float shade = 1.0 - cloud_shadow(cloud_shadow_map, ground);
+  AtmosphereParams a = f.atmosphere;
+  vec3 up = normalize(atmosphere_position(ground, f.camera.position, f.camera.altitude_m, a));
+  float mu_s = dot(up, f.sun.direction);
+  vec3 sun = transmittance_lookup(transmittance_lut, a, a.shape.x, mu_s) * saturate(mu_s);
+  vec3 sky = 2.0 * k_pi * texelFetch(sky_irradiance, ivec2(0, 0), 0).rgb;
+  // The air between camera and ground, integrated (a ratio of two transmittance-LUT lookups
+  // loses all precision on grazing rays, the long ones near the horizon).
+  vec3 depth = vec3(0.0);
+  const int k_steps = 12;
+  float dt_km = distance(ground, f.camera.position) * 1e-3 / float(k_steps);
+  for (int i = 0; i < k_steps; ++i) {
+    vec3 p = mix(f.camera.position, ground, (float(i) + 0.5) / float(k_steps));
+    vec3 pa = atmosphere_position(p, f.camera.position, f.camera.altitude_m, a);
+    depth += atmosphere_extinction(a, max(length(pa) - a.shape.x, 0.0)) * dt_km;
+  }
+  vec3 view_t = exp(-depth);
+  return view_t * (sky - sun * shade) * (a.shape.z / k_pi) * sunlight;
+}
 
 void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
@@ -21,6 +52,7 @@ void main() {
   float sunlight = exposed_sunlight(sky_irradiance);
   vec3 color =
       sky_view_radiance(sky_view, dir, sunlight) + sun_disc_radiance(transmittance_lut, dir, sunlight);
+  color = max(color + ground_light(dir, sunlight), vec3(0.0));
 
   float cirrus_coverage = f.cirrus.coverage;
   float t = cirrus_distance(f.camera.altitude_m, dir.y, f.cirrus.altitude_m);

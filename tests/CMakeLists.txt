@@ -91,6 +91,7 @@ nimbus_test(signal_test GPU RUNS_BINARY LAYERS io SOURCES signal_test.cpp)
 nimbus_test(sequence_test GPU RUNS_BINARY LAYERS io SOURCES sequence_test.cpp)
 nimbus_test(light_volume_test GPU LAYERS renderer SOURCES light_volume_test.cpp)
 nimbus_test(atmosphere_test GPU LAYERS renderer SOURCES atmosphere_test.cpp)
+nimbus_test(cloud_shadow_test GPU LAYERS renderer SOURCES cloud_shadow_test.cpp)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

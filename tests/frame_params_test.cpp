@@ -36,7 +36,7 @@ TEST(FrameParams, EveryKeyReachesItsNamedField) {
   s.march.min_steps = 40;
   s.march.max_steps = 100;
   s.march.max_distance_km = 70;
-  s.god_rays = {.enabled = true, .strength = 0.6f, .decay = 0.9f, .samples = 32};
+  s.god_rays = {.enabled = true, .strength = 0.6f, .samples = 32};
   s.temporal.clip_sigma = 3;
   s.wind.skew_m = 321;
   const gpu::FrameParams p = make_frame_params(s, 64, 32, 8, NIMBUS_VIEW_STEPS);
@@ -69,7 +69,7 @@ TEST(FrameParams, EveryKeyReachesItsNamedField) {
   EXPECT_GT(p.march.horizon_length_m, 1.0f);
   EXPECT_LE(p.march.horizon_length_m, p.march.max_distance_m);
   EXPECT_EQ(p.god_rays.strength, 0.6f);
-  EXPECT_EQ(p.god_rays.decay, 0.9f);
+  EXPECT_EQ(p.god_rays.enabled, 1.0f);
   EXPECT_EQ(p.god_rays.samples, 32.0f);
   EXPECT_EQ(p.temporal.clip_sigma, 3.0f);
   EXPECT_EQ(p.temporal.trace_scale, 2u);

@@ -1,7 +1,7 @@
 // Properties of single passes on tiny synthetic inputs, independent of the golden images (which
 // the code regenerates itself, so a re-baseline would hide a bug they show): the tonemapper
-// sRGB-encodes, god rays blur toward the sun, the weather map tiles, Henyey-Greenstein is a
-// normalised forward-peaked phase. GPU tests run with validation on (gpu_test_support.h).
+// sRGB-encodes, god rays take the shadowed air's light, the weather map tiles, Henyey-Greenstein is
+// a normalised forward-peaked phase. GPU tests run with validation on (gpu_test_support.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,53 +87,65 @@ glm::vec3 camera_ray(const gpu::FrameParams& f, glm::vec2 pixel, glm::vec2 size)
                         ndc.y * f.camera.tan_half_fov_y * f.camera.up);
 }
 
-// God rays over a clear sky: the source is the sky within ~10 degrees of the sun
-// (smoothstep(0.985, 1, cos)), and the blur carries it toward every pixel along the line to the
-// sun's screen position. So pixels well outside the source still receive light, and more the
-// closer they are to the sun.
-TEST(PropertyGodRays, RaysReachPixelsAwayFromTheSunAndBrightenTowardIt) {
+// God rays, volumetric: with no cloud shadow they take nothing from the air; under a full shadow
+// they take the sunlit air's light, positive everywhere and most toward the sun (the Mie lobe
+// points forward); under a map letting half the sunlight through, up to half as much.
+std::vector<glm::vec3> shadowed_air(const gpu::FrameParams& f, uint32_t w, uint32_t h,
+                                    float shadow_value) {
   ValidationGuard guard;
   PassRig rig;
-  const uint32_t w = 96, h = 54;
-  Scene scene = embedded_scene("toward-sun");
-  gpu::FrameParams f = make_frame_params(scene, w, h, 0, NIMBUS_VIEW_NONE);
-  ASSERT_GT(f.god_rays.visible, 0.0f) << "the sun must be in front of the camera";
-  const glm::vec2 sun = f.god_rays.sun_uv;
-  ASSERT_TRUE(sun.x > 0.2f && sun.x < 0.8f && sun.y > 0.2f && sun.y < 0.8f)
-      << sun.x << "," << sun.y;
-
   RenderGraph graph;
   BufferHandle params =
       add_frame_params_pass(graph, [=](uint64_t, const gpu::FrameParams*) { return f; });
-  ImageHandle clouds = rig.input(graph, "clouds", w, h, std::vector<float>(size_t(w) * h * 4, 0));
-  ImageHandle rays = add_god_rays_pass(graph, params, clouds);
+  // Transmittance 1 everywhere (space-clear air), any sky light (auto-exposure is off).
+  AtmosphereLuts luts{};
+  luts.transmittance = rig.input(graph, "transmittance", 4, 4, std::vector<float>(64, 1.0f));
+  ImageHandle irradiance = rig.input(graph, "irradiance", 2, 1, std::vector<float>(8, 0.1f));
+  ImageHandle shadow = rig.input(graph, "shadow", 8, 8, std::vector<float>(256, shadow_value));
+  ImageHandle rays = add_god_rays_pass(graph, params, luts, irradiance, shadow, w, h);
   size_t out = rig.read_back(graph, rays);
   rig.run(std::move(graph), 1);
   std::vector<uint16_t> halves = rig.result<uint16_t>(out);
-  const uint32_t rw = (w + 1) / 2, rh = (h + 1) / 2;
-  ASSERT_EQ(halves.size(), size_t(rw) * rh * 4);
-  auto light = [&](uint32_t x, uint32_t y) {
-    return glm::unpackHalf1x16(halves[(size_t(y) * rw + x) * 4]);
-  };
+  std::vector<glm::vec3> light;
+  for (size_t i = 0; i + 3 < halves.size(); i += 4)
+    light.emplace_back(glm::unpackHalf1x16(halves[i]), glm::unpackHalf1x16(halves[i + 1]),
+                       glm::unpackHalf1x16(halves[i + 2]));
+  return light;
+}
 
-  // Walk from each corner of the image toward the sun: outside the source region the light must
-  // be positive and grow, step by step, as the pixel nears the sun.
-  int outside = 0;
-  for (glm::vec2 corner : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, 1), glm::vec2(1, 1)}) {
-    float previous = -1;
-    for (int i = 0; i <= 8; ++i) {
-      glm::vec2 uv = glm::mix(corner, sun, float(i) / 10.0f);
-      uint32_t x = std::min(uint32_t(uv.x * rw), rw - 1), y = std::min(uint32_t(uv.y * rh), rh - 1);
-      glm::vec2 uv_centre = (glm::vec2(x, y) + 0.5f) / glm::vec2(rw, rh);
-      glm::vec3 dir = camera_ray(f, uv_centre * glm::vec2(w, h), glm::vec2(w, h));
-      if (glm::dot(dir, f.sun.direction) >= 0.98f) break;  // inside the source
-      ++outside;
-      EXPECT_GT(light(x, y), 0.0f) << "no rays at (" << x << ", " << y << ")";
-      EXPECT_GT(light(x, y), previous) << "darker toward the sun at (" << x << ", " << y << ")";
-      previous = light(x, y);
+TEST(PropertyGodRays, CloudShadowTakesTheSunlitAirAwayMostTowardTheSun) {
+  const uint32_t w = 96, h = 54, rw = w / 2, rh = h / 2;
+  Scene scene = embedded_scene("toward-sun");
+  scene.tonemap.auto_exposure = false;
+  const gpu::FrameParams f = make_frame_params(scene, w, h, 0, NIMBUS_VIEW_NONE);
+  const std::vector<glm::vec3> open = shadowed_air(f, w, h, 1.0f);
+  const std::vector<glm::vec3> shade = shadowed_air(f, w, h, 0.0f);
+  const std::vector<glm::vec3> half = shadowed_air(f, w, h, 0.5f);
+  ASSERT_EQ(shade.size(), size_t(rw) * rh);
+  // The half-resolution pixel looking most nearly at the sun, and the one least.
+  size_t toward = 0, away = 0;
+  float best = -2, worst = 2;
+  for (uint32_t y = 0; y < rh; ++y)
+    for (uint32_t x = 0; x < rw; ++x) {
+      glm::vec2 uv = (glm::vec2(x, y) + 0.5f) / glm::vec2(rw, rh);
+      float c = glm::dot(camera_ray(f, uv * glm::vec2(w, h), glm::vec2(w, h)), f.sun.direction);
+      if (c > best) best = c, toward = size_t(y) * rw + x;
+      if (c < worst) worst = c, away = size_t(y) * rw + x;
     }
+  for (size_t i = 0; i < shade.size(); ++i) {
+    EXPECT_EQ(open[i], glm::vec3(0.0f)) << "pixel " << i << ": no shadow, nothing taken";
+    EXPECT_GT(shade[i].g, 0.0f) << "pixel " << i;
+    // Below the layer half the sunlight gets through; inside it, through the part above only.
+    EXPECT_LE(half[i].g, 0.51f * shade[i].g + 1e-6f) << "pixel " << i;
+    EXPECT_GE(half[i].g, 0.3f * shade[i].g) << "pixel " << i;
   }
-  EXPECT_GE(outside, 12);
+  EXPECT_GT(shade[toward].g, 2.0f * shade[away].g)
+      << "toward the sun " << shade[toward].g << ", away " << shade[away].g;
+  // Off, the pass takes nothing.
+  scene.god_rays.enabled = false;
+  const std::vector<glm::vec3> off =
+      shadowed_air(make_frame_params(scene, w, h, 0, NIMBUS_VIEW_NONE), w, h, 0.0f);
+  for (const glm::vec3& v : off) EXPECT_EQ(v, glm::vec3(0.0f));
 }
 
 // The weather map is one period of tiling noise: the step from its last column (row) to its

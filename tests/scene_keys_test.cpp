@@ -96,7 +96,6 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
       {"temporal.clip_sigma", [](Scene& s) -> Field { return &s.temporal.clip_sigma; }},
       {"god_rays.enabled", [](Scene& s) -> Field { return &s.god_rays.enabled; }},
       {"god_rays.strength", [](Scene& s) -> Field { return &s.god_rays.strength; }},
-      {"god_rays.decay", [](Scene& s) -> Field { return &s.god_rays.decay; }},
       {"god_rays.samples", [](Scene& s) -> Field { return &s.god_rays.samples; }},
       {"tonemap.exposure", [](Scene& s) -> Field { return &s.tonemap.exposure; }},
       {"tonemap.auto_exposure", [](Scene& s) -> Field { return &s.tonemap.auto_exposure; }},

@@ -5,6 +5,7 @@
 #include "passes/accumulate_pass.h"
 #include "passes/aerial_perspective_pass.h"
 #include "passes/atmosphere_luts_pass.h"
+#include "passes/cloud_shadow_pass.h"
 #include "passes/cloud_trace_pass.h"
 #include "passes/composite_pass.h"
 #include "passes/frame_params_pass.h"
@@ -40,8 +41,11 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   AtmosphereLuts luts = add_atmosphere_lut_passes(graph, make_atmosphere_params(scene));
   ImageHandle sky_view = add_sky_view_pass(graph, params, luts);
   ImageHandle irradiance = add_sky_irradiance_pass(graph, params, luts);
-  ImageHandle aerial = add_aerial_perspective_pass(graph, params, luts);
-  ImageHandle sky = add_sky_pass(graph, params, textures, sky_view, luts, irradiance, w, h);
+  // The clouds' shadow toward the sun, top-down: it shades the ground, the aerial perspective
+  // and the air along each view ray (god rays).
+  ImageHandle shadow = add_cloud_shadow_pass(graph, params, textures, cloud_shadow_size(w, h));
+  ImageHandle aerial = add_aerial_perspective_pass(graph, params, luts, shadow);
+  ImageHandle sky = add_sky_pass(graph, params, textures, sky_view, luts, irradiance, shadow, w, h);
   std::optional<ImageHandle> light;
   if (scene.optimise.light_volume)
     light = add_light_volume_pass(graph, params, textures, frame.counters, light_volume_size(w, h));
@@ -49,12 +53,9 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
       graph, params, textures, frame.counters, light, {luts.transmittance, irradiance, aerial}, w,
       h, temporal ? uint32_t(scene.temporal.block) : 1, settings.flat_bases);
   ImageHandle clouds = temporal ? add_reprojection_pass(graph, params, trace, w, h) : trace.clouds;
-  ImageHandle rays = add_god_rays_pass(graph, params, clouds);
-  // The god rays carry the sun's light; with the sun behind the camera the pass writes zeros.
-  glm::vec3 ray_color = sun_radiance_at_camera(scene);
+  ImageHandle rays = add_god_rays_pass(graph, params, luts, irradiance, shadow, w, h);
   ImageHandle composite =
-      add_composite_pass(graph, sky, clouds, rays, trace.debug, textures, settings.debug_view,
-                         ray_color, irradiance, scene.tonemap.auto_exposure);
+      add_composite_pass(graph, sky, clouds, rays, trace.debug, textures, settings.debug_view);
   if (temporal) {
     frame.hdr = composite;
   } else {

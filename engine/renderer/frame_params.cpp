@@ -143,20 +143,9 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   // Ray-start offset within a step, per pixel sample: Halton (base 2) 0.5, 0.25, 0.75, ...
   p.march.jitter = halton(static_cast<uint32_t>(samples_before % 1024) + 1, 2);
 
-  // God rays need the sun in front of the camera; its screen position in uv.
-  float sun_depth = glm::dot(sun_dir, forward);
-  bool sun_in_front = sun_depth > 0.05f;
-  glm::vec2 sun_uv(0.5f);
-  if (sun_in_front)
-    sun_uv = glm::vec2(glm::dot(sun_dir, right) / (sun_depth * p.camera.tan_half_fov_x),
-                       -glm::dot(sun_dir, up) / (sun_depth * p.camera.tan_half_fov_y)) *
-                 0.5f +
-             0.5f;
-  p.god_rays.sun_uv = sun_uv;
   p.god_rays.strength = scene.god_rays.strength;
-  p.god_rays.decay = scene.god_rays.decay;
   p.god_rays.samples = scene.god_rays.samples;
-  p.god_rays.visible = scene.god_rays.enabled && sun_in_front ? 1.0f : 0.0f;
+  p.god_rays.enabled = scene.god_rays.enabled ? 1.0f : 0.0f;
   link_previous(p, nullptr);
   p.flags = 0;
   for (const SceneSwitch& s : scene_switches())

@@ -72,6 +72,9 @@ vec3 integrate_scattering(sampler2D transmittance_lut, sampler2D multiscatter_lu
     vec3 extinction = atmosphere_extinction(a, h);
     float mu_s = dot(p, sun_dir) / rp;
     vec3 sun = sun_transmittance(transmittance_lut, a, rp, mu_s);
+#ifdef NIMBUS_CLOUD_SHADOWED_SCATTERING
+    sun *= scattering_cloud_shadow(p);  // the caller's clouds (atmosphere_aerial.comp)
+#endif
     vec3 ms = multiscatter_lookup(multiscatter_lut, a, rp, mu_s);
     vec3 source = sun * (scatter_r * phase_r + scatter_m * phase_m) + ms * (scatter_r + scatter_m);
     // Integrated exactly over the step for constant source and extinction (Hillaire, eq. 11

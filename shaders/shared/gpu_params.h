@@ -315,24 +315,20 @@ NIMBUS_OFFSET(TemporalBlock, trace_offset_y, 20)
 NIMBUS_OFFSET(TemporalBlock, pad0, 24)
 NIMBUS_OFFSET(TemporalBlock, pad1, 28)
 
-// Crepuscular rays.   [3.2.2]
+// Crepuscular rays: the cloud shadows in the air (god_rays.comp).   [3.2.2]
 NIMBUS_BLOCK(GodRaysBlock) {
-  float strength;  // brightness of the rays
-  float decay;     // fall-off per sample
-  float samples;   // samples per pixel toward the sun (whole)
-  float visible;   // 1 when the rays are on and the sun is in front of the camera, else 0
-  vec2 sun_uv;     // the sun's position on screen, in uv
+  float strength;  // how much of the shadowed air's light is taken away (1 physical)
+  float samples;   // samples along each view ray (whole)
+  float enabled;   // 1 when god_rays.enabled, else 0
   float pad0;
-  float pad1;
+  vec4 pad1;
 };
 NIMBUS_SIZE(GodRaysBlock, 32)
 NIMBUS_OFFSET(GodRaysBlock, strength, 0)
-NIMBUS_OFFSET(GodRaysBlock, decay, 4)
-NIMBUS_OFFSET(GodRaysBlock, samples, 8)
-NIMBUS_OFFSET(GodRaysBlock, visible, 12)
-NIMBUS_OFFSET(GodRaysBlock, sun_uv, 16)
-NIMBUS_OFFSET(GodRaysBlock, pad0, 24)
-NIMBUS_OFFSET(GodRaysBlock, pad1, 28)
+NIMBUS_OFFSET(GodRaysBlock, samples, 4)
+NIMBUS_OFFSET(GodRaysBlock, enabled, 8)
+NIMBUS_OFFSET(GodRaysBlock, pad0, 12)
+NIMBUS_OFFSET(GodRaysBlock, pad1, 16)
 
 // The atmosphere (shared/atmosphere.h): push constants of the LUT bakes and a block of
 // FrameParams. Units km and 1/km; derived from the sky.* keys in renderer/frame_params.cpp.
@@ -436,13 +432,12 @@ NIMBUS_SIZE(CloudCounters, 32)
 
 // composite.comp
 struct CompositeParams {
-  vec4 god_ray_color;  // rgb: sunlight the rays carry; w: 1 auto-exposure on, 0 off
   uint width;
   uint height;
   uint debug_view;
   uint pad;
 };
-NIMBUS_SIZE(CompositeParams, 32)
+NIMBUS_SIZE(CompositeParams, 16)
 
 // accumulate.comp: running mean over frames, history = mix(history, current, weight).
 struct AccumulateParams {

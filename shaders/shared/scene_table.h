@@ -116,10 +116,9 @@
   X(temporal, clip_sigma, Number, "clip box", "sigmas", 0.5, 8, 2.5, "history is clipped to the mean +- this many deviations of the new samples nearby")
 
 #define NIMBUS_SCENE_KEYS_god_rays(X) \
-  X(god_rays, enabled, Switch, "enabled", "on/off", 0, 1, true, "crepuscular rays from the sun through cloud gaps") \
-  X(god_rays, strength, Number, "strength", "x", 0, 4, 0.5, "brightness of the rays") \
-  X(god_rays, decay, Number, "decay", "", 0.8, 1, 0.97, "fall-off per sample along a ray") \
-  X(god_rays, samples, Integer, "samples", "", 4, 128, 48, "samples per pixel toward the sun")
+  X(god_rays, enabled, Switch, "enabled", "on/off", 0, 1, true, "crepuscular rays: cloud shadows in the sunlit air along each view ray (volumetric, from the cloud shadow map)") \
+  X(god_rays, strength, Number, "strength", "x", 0, 4, 1, "how much of the shadowed air's sunlight the shadows take away (1 physical, more exaggerates the shafts)") \
+  X(god_rays, samples, Integer, "samples", "", 4, 128, 32, "samples along each view ray below the cloud tops")
 
 #define NIMBUS_SCENE_KEYS_tonemap(X) \
   X(tonemap, exposure, Number, "exposure", "x", 0.01, 100, 1, "linear exposure before the filmic curve") \

@@ -1,0 +1,120 @@
+// Cloud shadows on the GPU (lavapipe in CI, validation and synchronization validation on): the
+// ground under a cloud is darker than the open ground beside it, and under a full overcast the
+// air around the sun does not glow (the aerial perspective is in the clouds' shadow).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/gtc/packing.hpp>
+
+#include "gpu_test_support.h"
+#include "io/image_writer.h"
+#include "renderer/renderer.h"
+#include "test_folder.h"
+
+namespace nimbus {
+namespace {
+using testing::validated_context;
+using testing::ValidationGuard;
+
+Renderer& renderer() {
+  static Renderer r(validated_context());
+  return r;
+}
+
+double luminance(glm::vec3 c) {
+  return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
+
+struct Hdr {
+  uint32_t w = 0, h = 0;
+  std::vector<glm::vec3> pixels;
+  glm::vec3 at(uint32_t x, uint32_t y) const { return pixels[size_t(y) * w + x]; }
+  // Mean luminance of the columns [x0, x1).
+  double columns(uint32_t x0, uint32_t x1) const {
+    double sum = 0;
+    for (uint32_t y = 0; y < h; ++y)
+      for (uint32_t x = x0; x < x1; ++x) sum += luminance(at(x, y));
+    return sum / (double(h) * (x1 - x0));
+  }
+};
+
+Hdr render_hdr(Scene scene, uint32_t w, uint32_t h) {
+  scene.temporal.enabled = false;
+  RenderResult r = renderer().render({.frame = {.scene = scene, .width = w, .height = h},
+                                      .frames = 1,
+                                      .output = FrameOutput::Hdr});
+  Hdr out{w, h, {}};
+  for (size_t i = 0; i < size_t(w) * h; ++i)
+    out.pixels.emplace_back(glm::unpackHalf1x16(r.hdr[i * 4]),
+                            glm::unpackHalf1x16(r.hdr[i * 4 + 1]),
+                            glm::unpackHalf1x16(r.hdr[i * 4 + 2]));
+  return out;
+}
+
+// A camera 800 m up, below the layer, looking straight down; the sun high in the east. The
+// weather image covers the ground east of the camera with cloud (x in [0, 2.5) km of its 5 km
+// tile) and leaves the west open, so the image's right half lies under the cloud (its shadow
+// reaches ~0.4 km west of it at this sun) and its left half in the open. The clouds themselves
+// are above the camera, out of view.
+Scene half_covered(const std::filesystem::path& folder) {
+  const uint32_t w = 64, h = 4;
+  std::vector<uint8_t> rgba;
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x)
+      rgba.insert(rgba.end(), {uint8_t(x < w / 2 ? 255 : 0), 0, 128, 255});
+  write_png(folder / "half.png", w, h, rgba);
+  Scene s = default_scene();
+  s.folder = folder;
+  s.weather.image = "half.png";
+  s.weather.period_km = 5;
+  s.wind.skew_m = 0;
+  s.camera.altitude_m = 800;
+  s.camera.pitch_deg = -89;
+  s.camera.fov_deg = 90;
+  s.sun.elevation_deg = 80;
+  s.sun.azimuth_deg = 90;
+  s.sky.ground_albedo = 0.3f;
+  s.march.max_distance_km = 5;  // the shadow map then spans 10 km: texels of ~125 m
+  return s;
+}
+
+TEST(CloudShadow, GroundUnderACloudIsDarkerThanTheOpenGroundBesideIt) {
+  ValidationGuard guard;
+  Scene s = half_covered(fresh_test_folder("cloud_shadow"));
+  const uint32_t w = 96, h = 54;
+  const Hdr img = render_hdr(s, w, h);
+  const double open = img.columns(0, w / 4), under = img.columns(3 * w / 4, w);
+  ASSERT_TRUE(std::isfinite(open) && std::isfinite(under));
+  EXPECT_GT(open, 0.0);
+  EXPECT_LT(under, 0.5 * open) << "open ground " << open << ", under the cloud " << under;
+  // The control: without clouds both sides are the same sunlit ground.
+  s.clouds.coverage = 0;
+  const Hdr bare = render_hdr(s, w, h);
+  const double left = bare.columns(0, w / 4), right = bare.columns(3 * w / 4, w);
+  EXPECT_NEAR(right / left, 1.0, 0.1) << left << " vs " << right;
+  EXPECT_NEAR(left / open, 1.0, 0.1) << "the open ground is lit as if there were no clouds";
+}
+
+// Under a full stratus deck, facing the sun 20 degrees up: the sky around the sun's direction is
+// no brighter than the deck a quarter turn away (the haze below the deck gets no direct sun).
+TEST(CloudShadow, NoGlowAroundTheSunUnderAFullOvercast) {
+  ValidationGuard guard;
+  Scene s = default_scene();
+  s.sun.elevation_deg = 20;
+  s.sun.azimuth_deg = 40;
+  s.camera.pitch_deg = 18;
+  s.camera.yaw_deg = 40;
+  s.clouds.coverage = 2;
+  s.weather.coverage_bias = 1;
+  s.weather.type_bias = -1;
+  const Hdr toward = render_hdr(s, 48, 27);
+  s.camera.yaw_deg = 130;
+  const Hdr aside = render_hdr(s, 48, 27);
+  const double at_sun = luminance(toward.at(24, 13)), away = luminance(aside.at(24, 13));
+  ASSERT_GT(away, 0.0);
+  EXPECT_LT(at_sun, 1.5 * away) << "toward the sun " << at_sun << ", a quarter turn away " << away;
+}
+
+}  // namespace
+}  // namespace nimbus
