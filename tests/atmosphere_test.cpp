@@ -188,5 +188,26 @@ TEST(Atmosphere, LutsAreBakedAgainOnlyWhenTheAtmosphereChanges) {
   EXPECT_NE(before.pixels, hazy.pixels);
 }
 
+// A live scene (the demo's) whose sky.* keys differ from the scene the graph was built from: the
+// frame's shaders read the atmosphere the LUTs were baked and keyed with, so the picture is the
+// built scene's (before, the per-frame passes read the live atmosphere against the built one's
+// LUTs, a mismatch until the next rebuild).
+TEST(Atmosphere, LiveSkyEditReadsTheAtmosphereTheLutsWereBakedWith) {
+  ValidationGuard guard;
+  Scene s = clear_sky(12);
+  s.temporal.enabled = false;
+  auto live = std::make_shared<Scene>(s);
+  live->sky.turbidity = 6;
+  live->sky.ozone = 0.2f;
+  auto render = [&](std::shared_ptr<const Scene> with) {
+    return renderer()
+        .render({.frame = {.scene = s, .width = 16, .height = 9, .live = with},
+                 .frames = 1,
+                 .output = FrameOutput::Hdr})
+        .hdr;
+  };
+  EXPECT_EQ(render(live), render(nullptr));
+}
+
 }  // namespace
 }  // namespace nimbus

@@ -26,11 +26,17 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   const Scene& scene = settings.scene;
   const bool temporal = scene.temporal.enabled;
   FrameGraph frame;
-  BufferHandle params =
-      add_frame_params_pass(graph, [settings](uint64_t f, const gpu::FrameParams* previous) {
+  // The atmosphere's LUTs are baked (and keyed) with the sky.* keys of the scene the graph is
+  // built from, so every frame's shaders read that atmosphere too, whatever the live scene says:
+  // a live sky.* edit takes effect when the graph is rebuilt (the demo rebuilds on any edit but
+  // the camera's and the time's), never as LUTs of one atmosphere read as another.
+  const gpu::AtmosphereParams atmosphere = make_atmosphere_params(scene);
+  BufferHandle params = add_frame_params_pass(
+      graph, [settings, atmosphere](uint64_t f, const gpu::FrameParams* previous) {
         const Scene& now = settings.live ? *settings.live : settings.scene;
         gpu::FrameParams p = make_frame_params(scene_at_frame(now, f), settings.width,
                                                settings.height, f, settings.debug_view);
+        p.atmosphere = atmosphere;
         link_previous(p, previous);
         return p;
       });
@@ -38,7 +44,7 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   add_clear_counters_pass(graph, frame.counters);
   // The atmosphere: LUTs baked when the sky.* keys change, then the per-frame sky view, sky light
   // at the cloud layer and aerial perspective.
-  AtmosphereLuts luts = add_atmosphere_lut_passes(graph, make_atmosphere_params(scene));
+  AtmosphereLuts luts = add_atmosphere_lut_passes(graph, atmosphere);
   ImageHandle sky_view = add_sky_view_pass(graph, params, luts);
   ImageHandle irradiance = add_sky_irradiance_pass(graph, params, luts);
   // The clouds' shadow toward the sun, top-down: it shades the ground, the aerial perspective
