@@ -22,12 +22,15 @@ for view in weather density steps light-density; do
     --out "$out/debug-$view.png"
 done
 
-# The atmosphere: a time-of-day strip of one view, twilight, overcast (scene files beside them);
-# 4 frames, every pixel traced once, to keep the nine renders affordable on a CPU.
+# The atmosphere: a time-of-day strip of one view, twilight, overcast, cloud shadows from above,
+# the two sky models (scene files beside them); 4 frames, to keep the renders affordable on a CPU.
 for scene in docs/gallery/atmosphere/*.json; do
   "$nimbus" render --noise "$noise" --scene "$scene" --width 1280 --height 720 --frames 4 \
     --out "docs/gallery/atmosphere/$(basename "$scene" .json).png"
 done
+# The two sky models of one view side by side: Preetham left, the atmosphere right.
+convert docs/gallery/atmosphere/sky-preetham.png docs/gallery/atmosphere/sky-atmosphere.png \
+  -resize 640x360 +append docs/gallery/atmosphere/sky-models.png
 
 # Moving camera: the default scene panning 1 degree a frame while the wind blows.
 cat > "$noise/pan.json" <<'JSON'

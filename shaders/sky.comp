@@ -14,7 +14,18 @@ layout(set = 0, binding = 5) uniform sampler2D sky_irradiance;     // 2 x 1: clo
 layout(set = 0, binding = 6) uniform sampler2D cloud_shadow_map;   // cloud_shadow.comp
 
 #include "shared/cloud_shadow.glsl"
+#include "shared/preetham.h"
 #include "shared/sky.glsl"
+
+// sky.model = preetham: the Perez/Preetham sky (shared/preetham.h) above the horizon at
+// sky.turbidity, in scene units, faded out as the sun sets (the model ends at the horizon).
+vec3 preetham_radiance(vec3 dir, float sunlight) {
+  float theta_s = acos(clamp(f.sun.direction.y, -1.0, 1.0));
+  float gamma = acos(clamp(dot(dir, f.sun.direction), -1.0, 1.0));
+  vec3 xyY = preetham_xyY(f.keys.sky_turbidity, theta_s, max(dir.y, 0.0), gamma);
+  float day = smoothstep(-0.1, 0.02, f.sun.direction.y);
+  return max(xyY_to_linear_srgb(xyY), vec3(0.0)) * k_preetham_scale * sunlight * day;
+}
 
 // The ground's light beyond what the sky-view LUT holds (its ground term, shared/atmosphere.glsl,
 // is the ground sunlit everywhere), seen through the air in front: less the sunlight the clouds'
@@ -53,6 +64,8 @@ void main() {
   vec3 color =
       sky_view_radiance(sky_view, dir, sunlight) + sun_disc_radiance(transmittance_lut, dir, sunlight);
   color = max(color + ground_light(dir, sunlight), vec3(0.0));
+  if (f.sky_model == NIMBUS_SKY_MODEL_PREETHAM && dir.y >= 0.0)
+    color = preetham_radiance(dir, sunlight) + sun_disc_radiance(transmittance_lut, dir, sunlight);
 
   float cirrus_coverage = f.cirrus.coverage;
   float t = cirrus_distance(f.camera.altitude_m, dir.y, f.cirrus.altitude_m);

@@ -188,6 +188,32 @@ TEST(Atmosphere, LutsAreBakedAgainOnlyWhenTheAtmosphereChanges) {
   EXPECT_NE(before.pixels, hazy.pixels);
 }
 
+// sky.model: the Perez/Preetham sky and the atmosphere's both give a finite, lit, blue-topped sky
+// of the same view, and they differ.
+TEST(Atmosphere, PreethamAndAtmosphereSkiesAreBothFiniteLitAndDifferent) {
+  ValidationGuard guard;
+  Scene s = clear_sky(30);
+  s.camera.pitch_deg = 30;
+  const Hdr atmosphere = render_hdr(s, 32, 18);
+  s.sky.model = "preetham";
+  const Hdr preetham = render_hdr(s, 32, 18);
+  double differ = 0;
+  for (const Hdr* img : {&atmosphere, &preetham}) {
+    double sum = 0;
+    for (const glm::vec3& p : img->pixels) {
+      ASSERT_TRUE(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b));
+      sum += luminance(p);
+    }
+    EXPECT_GT(sum / double(img->pixels.size()), 0.05)
+        << (img == &preetham ? "preetham" : "atmosphere");
+    const glm::vec3 top = img->at(16, 1);
+    EXPECT_GT(top.b, top.r) << (img == &preetham ? "preetham" : "atmosphere") << " sky not blue";
+  }
+  for (size_t i = 0; i < atmosphere.pixels.size(); ++i)
+    differ += std::abs(luminance(atmosphere.pixels[i]) - luminance(preetham.pixels[i]));
+  EXPECT_GT(differ / double(atmosphere.pixels.size()), 0.01);
+}
+
 // A live scene (the demo's) whose sky.* keys differ from the scene the graph was built from: the
 // frame's shaders read the atmosphere the LUTs were baked and keyed with, so the picture is the
 // built scene's (before, the per-frame passes read the live atmosphere against the built one's

@@ -201,6 +201,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "'sun.elevation_deg' = 500 is outside [-10, 90]"},
         BadInput{"profile_set", "profile --set path.frame_s=0 --csv OUT.csv",
                  "nimbus: --set: key 'path.frame_s' = 0 is outside [0.001, 60] (s)"},
+        BadInput{"sky_model", "render --set sky.model=cloudy --out OUT",
+                 "nimbus: --set: key 'sky.model' = 'cloudy' is not one of atmosphere / preetham"},
         BadInput{"demo_set", "demo --set sun.elevaton_deg=5",
                  "nimbus: --set: unknown key 'sun.elevaton_deg'"},
         BadInput{"bench_set", "bench --set god_rays.strength=9 --out-dir /tmp",

@@ -62,6 +62,7 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
        [](Scene& s) -> Field { return &s.weather.precipitation_bias; }},
       {"weather.type_bias", [](Scene& s) -> Field { return &s.weather.type_bias; }},
       {"weather.image", [](Scene& s) -> Field { return &s.weather.image; }},
+      {"sky.model", [](Scene& s) -> Field { return &s.sky.model; }},
       {"light.eccentricity", [](Scene& s) -> Field { return &s.light.eccentricity; }},
       {"light.silver_intensity", [](Scene& s) -> Field { return &s.light.silver_intensity; }},
       {"light.silver_spread", [](Scene& s) -> Field { return &s.light.silver_spread; }},
@@ -201,6 +202,9 @@ TEST(SceneKeyRanges, EveryKeyLoadsAtItsEdgesAndFailsJustOutside) {
         break;
       case SceneKeyType::Text:
         expect_rejected(k.key, 3);
+        // A choice key takes each of its choices and nothing else.
+        for (const std::string& choice : k.choices) expect_loads(k.key, choice);
+        if (!k.choices.empty()) expect_rejected(k.key, "not-a-choice");
         ++texts;
         break;
     }
@@ -259,7 +263,8 @@ TEST(SceneKeyRanges, EachKeyLandsInItsOwnMemberAndNowhereElse) {
         value = !k.default_switch;
         break;
       case SceneKeyType::Text:
-        value = "distinctive-" + std::to_string(i) + ".png";
+        // A choice key takes its last choice (not the default, the first); a path anything.
+        value = k.choices.empty() ? "distinctive-" + std::to_string(i) + ".png" : k.choices.back();
         break;
     }
     Scene s = parse_scene(scene_with(key, value).dump(), "test.json");

@@ -52,6 +52,21 @@ KeyBinding row_Text(const char* group, std::string key, const char* label, const
       std::move(field)};
 }
 
+// A Choice row: a Text key whose value must be one of the names its unit lists ("a|b").
+KeyBinding row_Choice(const char* group, std::string key, const char* label, const char* unit,
+                      double min, double max, const char* def, const char* meaning,
+                      TextField field) {
+  KeyBinding b = row_Text(group, std::move(key), label, "", min, max, def, meaning, field);
+  std::string names = unit;
+  for (size_t start = 0;;) {
+    const size_t bar = names.find('|', start);
+    b.key.choices.push_back(names.substr(start, bar - start));
+    if (bar == std::string::npos) break;
+    start = bar + 1;
+  }
+  return b;
+}
+
 // One binding per row of scene_table.h: the key, its documentation and the field it sets.
 #define NIMBUS_BIND(group, member, Type, label, unit, min, max, def, meaning) \
   row_##Type(                                                                 \
@@ -137,6 +152,10 @@ void set_key(const KeyBinding& binding, const nlohmann::json& value, const std::
       break;
     case SceneKeyType::Text:
       if (!value.is_string()) throw type_error("a string");
+      if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(),
+                                          value.get<std::string>()) == k.choices.end())
+        throw SceneError(origin + ": key '" + key + "' = '" + printable(value.get<std::string>()) +
+                         "' is not one of " + scene_key_range(k));
       std::get<TextField>(binding.field)(scene) = value.get<std::string>();
       break;
   }
@@ -320,7 +339,7 @@ void apply_overrides(Scene& scene, const std::vector<std::string>& overrides) {
     if (value.is_discarded()) value = text;  // not JSON: plain text
     set_key(*binding, value, origin, scene);
     // A path typed on the command line is relative to where it was typed, not to the scene.
-    if (binding->key.type == SceneKeyType::Text) {
+    if (binding->key.type == SceneKeyType::Text && binding->key.choices.empty()) {
       std::string& path = std::get<TextField>(binding->field)(scene);
       if (!path.empty() && std::filesystem::path(path).is_relative())
         path = std::filesystem::absolute(path).string();
@@ -429,8 +448,12 @@ std::string scene_key_range(const SceneKey& k) {
              (k.type == SceneKeyType::Integer ? ", whole" : "");
     case SceneKeyType::Switch:
       return "true / false";
-    case SceneKeyType::Text:
-      return "text";
+    case SceneKeyType::Text: {
+      if (k.choices.empty()) return "text";
+      std::string out;
+      for (const std::string& c : k.choices) out += (out.empty() ? "" : " / ") + c;
+      return out;
+    }
   }
   return "";
 }

@@ -27,6 +27,7 @@ class SceneError : public std::runtime_error {
 #define NIMBUS_SCENE_TYPE_Integer float  // whole numbers are floats: the shaders read them so
 #define NIMBUS_SCENE_TYPE_Switch bool
 #define NIMBUS_SCENE_TYPE_Text std::string
+#define NIMBUS_SCENE_TYPE_Choice std::string
 #define NIMBUS_SCENE_MEMBER(group, member, Type, ...) NIMBUS_SCENE_TYPE_##Type member{};
 #define NIMBUS_SCENE_STRUCT(group, Struct, title)  \
   struct Struct {                                  \
@@ -44,6 +45,7 @@ struct Scene {
 #undef NIMBUS_SCENE_STRUCT
 #undef NIMBUS_SCENE_MEMBER
 #undef NIMBUS_SCENE_TYPE_Text
+#undef NIMBUS_SCENE_TYPE_Choice
 #undef NIMBUS_SCENE_TYPE_Switch
 #undef NIMBUS_SCENE_TYPE_Integer
 #undef NIMBUS_SCENE_TYPE_Number
@@ -61,6 +63,7 @@ struct SceneKey {
   bool default_switch;       // Switch
   std::string default_text;  // Text
   std::string description;
+  std::vector<std::string> choices = {};  // a Text key must be one of these (a Choice row)
 };
 
 // Every key a scene may set, in documentation order.

@@ -154,6 +154,8 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.width = width;
   p.height = height;
   p.frame = static_cast<uint32_t>(frame);
+  p.sky_model =
+      scene.sky.model == "preetham" ? NIMBUS_SKY_MODEL_PREETHAM : NIMBUS_SKY_MODEL_ATMOSPHERE;
   p.keys = make_scene_keys(scene);
   return p;
 }

@@ -357,6 +357,7 @@ NIMBUS_OFFSET(AtmosphereParams, shape, 48)
 #define NIMBUS_GPU_KEY_AS_Integer(name, path) NIMBUS_GPU_KEY(name, path)
 #define NIMBUS_GPU_KEY_AS_Switch(name, path) NIMBUS_GPU_KEY(name, path)
 #define NIMBUS_GPU_KEY_AS_Text(name, path)
+#define NIMBUS_GPU_KEY_AS_Choice(name, path)
 #define NIMBUS_GPU_KEY_ROW(group, member, Type, label, unit, lo, hi, def, meaning) \
   NIMBUS_GPU_KEY_AS_##Type(group##_##member, group.member)
 #define NIMBUS_GPU_KEY_ROW_TOP(group, member, Type, label, unit, lo, hi, def, meaning) \
@@ -368,6 +369,10 @@ NIMBUS_OFFSET(AtmosphereParams, shape, 48)
 #define NIMBUS_GPU_KEY(name, path) float name;
 NIMBUS_BLOCK(SceneKeys) { NIMBUS_GPU_SCENE_KEYS };
 #undef NIMBUS_GPU_KEY
+
+// sky.model's choices (scene_table.h), as FrameParams.sky_model holds them.
+#define NIMBUS_SKY_MODEL_ATMOSPHERE 0u
+#define NIMBUS_SKY_MODEL_PREETHAM 1u
 
 struct FrameParams {
   CameraBlock camera;
@@ -387,7 +392,7 @@ struct FrameParams {
   uint width;       // full-resolution output
   uint height;
   uint frame;
-  uint pad0;
+  uint sky_model;  // NIMBUS_SKY_MODEL_*: sky.model
   uint pad1;
   uint pad2;
   AtmosphereParams atmosphere;
@@ -411,7 +416,7 @@ NIMBUS_OFFSET(FrameParams, debug_view, 404)
 NIMBUS_OFFSET(FrameParams, width, 408)
 NIMBUS_OFFSET(FrameParams, height, 412)
 NIMBUS_OFFSET(FrameParams, frame, 416)
-NIMBUS_OFFSET(FrameParams, pad0, 420)
+NIMBUS_OFFSET(FrameParams, sky_model, 420)
 NIMBUS_OFFSET(FrameParams, pad1, 424)
 NIMBUS_OFFSET(FrameParams, pad2, 428)
 NIMBUS_OFFSET(FrameParams, atmosphere, 432)

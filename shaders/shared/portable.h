@@ -13,7 +13,9 @@
 #define NIMBUS_CONST inline constexpr
 namespace nimbus::gpu {
 using glm::abs;
+using glm::acos;
 using glm::clamp;
+using glm::cos;
 using glm::dot;
 using glm::exp;
 using glm::length;
@@ -26,6 +28,7 @@ using glm::pow;
 using glm::smoothstep;
 using glm::sqrt;
 using glm::step;
+using glm::tan;
 using uint = uint32_t;
 using vec2 = glm::vec2;
 using vec3 = glm::vec3;

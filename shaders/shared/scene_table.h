@@ -9,7 +9,8 @@
 //   X(group, member, Type, "label", "unit", min, max, default, "meaning")
 // - group, member: the key is "group.member" and the field Scene::group.member;
 // - Type: Number (a float), Integer (a float holding a whole number), Switch (a bool; write
-//   "on/off", 0, 1 for unit and range) or Text (a std::string; "path", 0, 0, "");
+//   "on/off", 0, 1 for unit and range), Text (a std::string; "path", 0, 0, "") or Choice (a
+//   std::string that must be one of the names the unit lists, "a|b|c", 0, 0, "a");
 // - label: a short human name, shown by the demo next to the unit;
 // - min, max: the range the renderer handles sensibly (checked on load), default inside it;
 // - meaning: one line for the docs and the demo's tooltip.
@@ -94,6 +95,7 @@
   X(cirrus, period_km, Number, "period", "km", 2, 200, 25, "tile size of the cirrus texture")
 
 #define NIMBUS_SCENE_KEYS_sky(X) \
+  X(sky, model, Choice, "sky model", "atmosphere|preetham", 0, 0, "atmosphere", "the sky's model: atmosphere (Hillaire's LUTs, lights everything) or preetham (the Perez/Preetham analytic daylight sky of sky.turbidity, for the sky's colour only; to compare)") \
   X(sky, ground_albedo, Number, "ground albedo", "", 0, 1, 0.035, "brightness of the ground/ocean below the horizon (also lights the sky from below)") \
   X(sky, turbidity, Number, "turbidity", "", 1, 10, 1.6, "haze: 1 pure air, 1.6 clear (about 70 km visibility), 3 hazy, 10 thick haze; sets the aerosols (Mie)") \
   X(sky, ozone, Number, "ozone", "x", 0, 3, 1, "ozone relative to Earth's (keeps the twilight zenith blue)") \
