@@ -36,10 +36,11 @@ void main() {
       float phase_m = henyey_greenstein(cos_theta, a.mie.w);
       int steps = int(f.god_rays.samples);
       float dt = (span.y - span.x) / float(steps);
-      // Interleaved-gradient dither of the first sample, turned per frame: no banding, and the
-      // accumulation (or the eye) averages the grain away.
-      float dither = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))) +
-                           0.618034 * float(f.frame % 64u));
+      // Interleaved-gradient dither of the first sample, per pixel: no banding; the bilinear
+      // upsampling averages the grain. The same every frame: a value that changed per frame
+      // would reach the loop's branches, and lavapipe compiles a shader again for every new
+      // value of a uniform its branches read (resident memory then grows frame by frame).
+      float dither = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
       vec3 view_t = vec3(1.0);
       float dt_km = dt * 1e-3;
       for (int i = 0; i < steps; ++i) {

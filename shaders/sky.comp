@@ -1,7 +1,7 @@
 #version 460
 // Sky pass: the sky from the sky-view LUT, the sun disc through the atmosphere, the ground
-// below the horizon (in the LUT too) with the clouds' shadows on it, and the cirrus layer (a 2D texture high above the
-// volumetric clouds, drawn behind them).   [5.4, 5.7; Hillaire 2020]
+// below the horizon (in the LUT too) with the clouds' shadows on it, and the cirrus layer (a 2D
+// texture high above the volumetric clouds, drawn behind them).   [5.4, 5.7; Hillaire 2020]
 #include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
