@@ -5,6 +5,7 @@
 
 #include "passes/aerial_perspective_pass.h"
 #include "passes/atmosphere_luts_pass.h"
+#include "passes/cloud_shadow_pass.h"
 #include "passes/frame_params_pass.h"
 #include "passes/readback_pass.h"
 #include "passes/sky_irradiance_pass.h"
@@ -58,9 +59,11 @@ ImageHandle add_reference_passes(RenderGraph& graph, const ReferenceRequest& req
   lights.transmittance = luts.transmittance;
   lights.sky_view = add_sky_view_pass(graph, params, luts);
   lights.irradiance = add_sky_irradiance_pass(graph, params, luts);
-  lights.aerial = add_aerial_perspective_pass(graph, params, luts);
+  // The aerial perspective and the ground are shadowed by the clouds as in the real-time frame.
+  ImageHandle shadow = add_cloud_shadow_pass(graph, params, textures, cloud_shadow_size(w, h));
+  lights.aerial = add_aerial_perspective_pass(graph, params, luts, shadow);
   lights.sky =
-      add_sky_pass(graph, params, textures, lights.sky_view, luts, lights.irradiance, w, h);
+      add_sky_pass(graph, params, textures, lights.sky_view, luts, lights.irradiance, shadow, w, h);
   return add_reference_pass(graph, params, textures, lights, w, h, request.samples);
 }
 
