@@ -20,7 +20,7 @@ inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
       "sky", {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   graph.add_pass("sky")
       .shader("sky")
-      .uniform_read(frame_params)
+      .storage_read(frame_params)
       .sampled_read(textures.noise2d, SamplerKind::LinearRepeat)
       .storage_write(sky)
       .sampled_read(sky_view)
