@@ -65,7 +65,9 @@ TEST_P(StaticView, ConvergesToTheFullResolutionReference) {
   Scene scene = with_block(embedded_scene(name), block);
   const uint32_t frames = 4 * block * block;
   std::vector<uint8_t> temporal = render_frames(scene, frames).back();
-  auto diff = compare_rgba8(temporal, reference(scene, 0, 32));
+  // Judged against the reference at the time of the frame judged: the wind moves the clouds
+  // (21 m over block 4's 64 frames), and the camera does not.
+  auto diff = compare_rgba8(temporal, reference(scene, frames - 1, 32));
   std::printf("%s static, block %d, %u frames: PSNR %.1f dB against the converged reference\n",
               name.c_str(), block, frames, diff.psnr_db);
   EXPECT_GE(diff.psnr_db, 35.0);
