@@ -1,6 +1,8 @@
 // The cloud model's math on the CPU: the same functions the shaders compile (cloud_math.h).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "shared/cloud_math.h"
 
 namespace nimbus::gpu {
@@ -104,6 +106,65 @@ TEST(CloudMath, HeightGradientVanishesAtShellBottomAndTop) {
   EXPECT_GT(height_gradient(0.08f, 0.0f), 0.5f);
   EXPECT_FLOAT_EQ(height_gradient(0.5f, 0.0f), 0.0f);
   EXPECT_FLOAT_EQ(height_gradient(0.5f, 1.0f), 1.0f);
+}
+
+// One octave is today's single scattering: soft Beer, powder, the dual-lobe phase.
+TEST(CloudMath, OneOctaveIsSingleScattering) {
+  for (float tau : {0.0f, 0.1f, 1.0f, 4.0f, 20.0f})
+    for (float mu : {-1.0f, -0.3f, 0.5f, 0.8f, 0.99f}) {
+      const float phase = cloud_phase(mu, 0.6f, 0.7f, 0.1f);
+      const float single = light_attenuation(tau, mu) * powder(tau, 0.6f) * phase;
+      EXPECT_EQ(octave_scattering(tau, mu, phase, 0.6f, 0.6f, 0.7f, 0.1f, 1.0f, 0.5f, 0.5f, 0.5f),
+                single)
+          << tau << " " << mu;
+    }
+}
+
+// Energy: with a <= b every octave i adds at most b^i of the single-octave light at the cloud's
+// edge, so the sum never exceeds the single octave at zero depth times the geometric series
+// (1 - b^N) / (1 - b); more octaves never darken, and deeper samples never get more light.
+TEST(CloudMath, OctaveSumStaysUnderTheGeometricBound) {
+  const float g = 0.6f, mu = -0.2f;  // c = 1: every octave has octave 0's phase
+  const float phase = cloud_phase(mu, g, 0.0f, 0.1f);
+  for (float b : {0.25f, 0.5f, 0.8f})
+    for (float a : {0.1f * b, 0.5f * b, b}) {
+      float previous_n = 0.0f;
+      for (int n = 1; n <= 8; ++n) {
+        const float bound =
+            light_attenuation(0.0f, mu) * phase * (1.0f - std::pow(b, float(n))) / (1.0f - b);
+        float previous_tau = INFINITY;
+        for (float tau = 0.0f; tau <= 40.0f; tau += 0.25f) {
+          const float sum =
+              octave_scattering(tau, mu, phase, 0.0f, g, 0.0f, 0.1f, float(n), a, b, 1.0f);
+          EXPECT_LE(sum, bound * 1.0001f) << "a " << a << " b " << b << " n " << n;
+          EXPECT_LE(sum, previous_tau) << "tau " << tau;
+          previous_tau = sum;
+        }
+        const float at_depth =
+            octave_scattering(5.0f, mu, phase, 0.0f, g, 0.0f, 0.1f, float(n), a, b, 1.0f);
+        EXPECT_GE(at_depth, previous_n) << n;
+        previous_n = at_depth;
+      }
+    }
+  // Deep inside (tau 10) eight octaves carry far more light than one: the point of them.
+  const float one =
+      octave_scattering(10.0f, mu, phase, 0.0f, g, 0.0f, 0.1f, 1.0f, 0.25f, 0.5f, 1.0f);
+  const float eight =
+      octave_scattering(10.0f, mu, phase, 0.0f, g, 0.0f, 0.1f, 8.0f, 0.25f, 0.5f, 1.0f);
+  EXPECT_GT(eight, 3.0f * one);
+}
+
+// Lower eccentricity for higher octaves: with c = 0 octave 1 is isotropic, so backscattered
+// light gains more from it than forward-scattered light does.
+TEST(CloudMath, OctaveEccentricityMakesHigherOctavesIsotropic) {
+  auto extra = [](float mu, float c) {
+    const float phase = cloud_phase(mu, 0.6f, 0.0f, 0.1f);
+    return octave_scattering(2.0f, mu, phase, 0.0f, 0.6f, 0.0f, 0.1f, 2.0f, 0.5f, 0.5f, c) -
+           octave_scattering(2.0f, mu, phase, 0.0f, 0.6f, 0.0f, 0.1f, 1.0f, 0.5f, 0.5f, c);
+  };
+  EXPECT_NEAR(extra(-1.0f, 0.0f), extra(1.0f, 0.0f), 1e-6f);
+  EXPECT_NEAR(extra(-1.0f, 0.0f) / 0.5f / std::exp(-1.0f), 1.0f / (4.0f * k_pi), 1e-5f);
+  EXPECT_GT(extra(1.0f, 1.0f), 10.0f * extra(-1.0f, 1.0f));
 }
 
 TEST(CloudMath, CoverageZeroMeansNoCloud) {

@@ -182,6 +182,7 @@ TEST(Reference, SingleScatteringMatchesTheMarchInAThinMedium) {
   const std::vector<std::string> thin = {"clouds.extinction_per_km=1",
                                          "clouds.density=0.1",
                                          "light.multiple_scattering=0",
+                                         "light.octaves=1",
                                          "light.powder=0",
                                          "light.ambient=0",
                                          "light.precipitation_absorption=0",
@@ -222,6 +223,54 @@ TEST(Reference, SingleScatteringMatchesTheMarchInAThinMedium) {
   double lobe_sum = 0;
   for (size_t p = 0; p < pixels; ++p) lobe_sum += luminance(lobe, p) - luminance(clear, p);
   EXPECT_GT(std::abs(lobe_sum - ref_sum) / std::abs(ref_sum), 0.1);
+}
+
+// The multiple-scattering octaves reach deeper than single scattering (octave i sees a^i of the
+// optical depth toward the sun), so they brighten a cloud's shadowed side by a larger factor
+// than its sunlit side. Ambient light, the isotropic lobe and the silver lobe are off, so the
+// sunlit terms are all there is; the darkest quarter of the cloud pixels at one octave is the
+// shadowed side, the brightest quarter the lit one. Octaves that add nothing, or that add a
+// fixed fraction of single scattering (no deeper reach), fail.
+TEST(Octaves, BrightenTheShadowedSideMoreThanTheLitSide) {
+  ValidationGuard guard;
+  const std::vector<std::string> sets = {"light.ambient=0",
+                                         "light.multiple_scattering=0",
+                                         "light.silver_intensity=0",
+                                         "light.octave_extinction=0.3",
+                                         "light.octave_contribution=0.5",
+                                         "light.octave_eccentricity=0.5"};
+  auto octaves = [&](int n) {
+    std::vector<std::string> with = sets;
+    with.push_back("light.octaves=" + std::to_string(n));
+    return real_time(away_from_sun(with), 4);
+  };
+  std::vector<std::string> clear_sets = sets;
+  clear_sets.push_back("clouds.coverage=0");
+  const std::vector<float> clear = real_time(away_from_sun(clear_sets), 1);
+  const std::vector<float> one = octaves(1), four = octaves(4);
+  struct Pixel {
+    double single, gain;
+  };
+  std::vector<Pixel> cloud;
+  for (size_t p = 0; p < size_t(k_w) * k_h; ++p) {
+    const double l1 = luminance(one, p), l4 = luminance(four, p);
+    // Cloud pixels: the octaves changed them (clear sky stays as it was).
+    if (std::abs(l1 - luminance(clear, p)) > 1e-3 * luminance(clear, p) && l1 > 0)
+      cloud.push_back({l1, l4 / l1});
+  }
+  ASSERT_GE(cloud.size(), 40u) << "too few cloud pixels";
+  std::sort(cloud.begin(), cloud.end(),
+            [](const Pixel& a, const Pixel& b) { return a.single < b.single; });
+  const size_t quarter = cloud.size() / 4;
+  double dark = 0, lit = 0;
+  for (size_t i = 0; i < quarter; ++i) {
+    dark += cloud[i].gain / quarter;
+    lit += cloud[cloud.size() - 1 - i].gain / quarter;
+  }
+  std::printf("octaves 4 vs 1 over %zu cloud pixels: shadowed quarter x%.3f, lit quarter x%.3f\n",
+              cloud.size(), dark, lit);
+  EXPECT_GT(lit, 1.0);         // octaves only add light
+  EXPECT_GT(dark, 1.2 * lit);  // and add most where single scattering is dimmest
 }
 
 }  // namespace

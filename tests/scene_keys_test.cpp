@@ -71,6 +71,10 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
       {"light.precipitation_absorption",
        [](Scene& s) -> Field { return &s.light.precipitation_absorption; }},
       {"light.multiple_scattering", [](Scene& s) -> Field { return &s.light.multiple_scattering; }},
+      {"light.octaves", [](Scene& s) -> Field { return &s.light.octaves; }},
+      {"light.octave_extinction", [](Scene& s) -> Field { return &s.light.octave_extinction; }},
+      {"light.octave_contribution", [](Scene& s) -> Field { return &s.light.octave_contribution; }},
+      {"light.octave_eccentricity", [](Scene& s) -> Field { return &s.light.octave_eccentricity; }},
       {"light.cone_length_m", [](Scene& s) -> Field { return &s.light.cone_length_m; }},
       {"march.min_steps", [](Scene& s) -> Field { return &s.march.min_steps; }},
       {"march.max_steps", [](Scene& s) -> Field { return &s.march.max_steps; }},
@@ -105,12 +109,15 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
 }
 
 // Two keys that must agree (clouds.top_km >= clouds.bottom_km + 0.2, march.max_steps >=
-// march.min_steps): testing one at its edges, the other is set to where both edges are legal.
+// march.min_steps, light.octave_extinction <= light.octave_contribution): testing one at its edges,
+// the other is set to where both edges are legal.
 const std::map<std::string, std::pair<std::string, double>> k_companion = {
     {"clouds.bottom_km", {"clouds.top_km", 15}},
     {"clouds.top_km", {"clouds.bottom_km", 0.1}},
     {"march.min_steps", {"march.max_steps", 1024}},
     {"march.max_steps", {"march.min_steps", 4}},
+    {"light.octave_extinction", {"light.octave_contribution", 1}},
+    {"light.octave_contribution", {"light.octave_extinction", 0}},
 };
 
 // {"a": {"b": value}} for key "a.b"; {"time_s": value} for the one key without a group.

@@ -71,6 +71,9 @@ TEST(Scene, RulesAcrossKeysAreChecked) {
             "test.json: march.max_steps (32) must not be below march.min_steps (64)");
   EXPECT_EQ(error_of(R"({"temporal": {"block": 3}})"),
             "test.json: temporal.block (3) must be 2 or 4");
+  EXPECT_EQ(error_of(R"({"light": {"octave_extinction": 0.6, "octave_contribution": 0.4}})"),
+            "test.json: light.octave_extinction (0.6) must not exceed light.octave_contribution "
+            "(0.4)");
 }
 
 TEST(Scene, DuplicateKeysAreRefusedNamingTheKey) {

@@ -201,6 +201,13 @@ void check_consistency(const Scene& s, const std::string& origin) {
     throw SceneError(origin + ": march.max_steps (" + format_number(s.march.max_steps) +
                      ") must not be below march.min_steps (" + format_number(s.march.min_steps) +
                      ")");
+  // Octave i's light fades as exp(-a^i tau) and counts b^i: a deeper reach than its weight would
+  // brighten the interior beyond what the light entering it carries (Wrenninge 2013).
+  if (s.light.octave_extinction > s.light.octave_contribution)
+    throw SceneError(origin + ": light.octave_extinction (" +
+                     format_number(s.light.octave_extinction) +
+                     ") must not exceed light.octave_contribution (" +
+                     format_number(s.light.octave_contribution) + ")");
 }
 
 // nlohmann keeps the last of two equal keys in one object without a word; this parser callback

@@ -145,6 +145,31 @@ NIMBUS_FN float multiple_scattering(float tau) {
   return exp(-0.25f * tau) / (4.0f * k_pi);
 }
 
+// Sunlight scattered toward the viewer by a sample at optical depth `tau` toward the sun, as a
+// sum of `octaves` multiple-scattering octaves (Wrenninge 2013, as in Frostbite and Unreal).
+// Octave 0 is the single-scattering term (soft Beer, powder, the dual-lobe phase); octave i >= 1
+// stands for light that scattered more often: it sees the optical depth times a^i (it got deeper),
+// counts b^i and its phase lobes have c^i of the eccentricity (more isotropic), the silver lobe's
+// g = 0.99 - spread scaled alike. a, b, c in [0, 1], a <= b (the scene loader checks it), octaves
+// in [1, 8]. All octaves reuse the one optical depth the step has: their cost is an exp and a
+// phase each. `phase` is octave 0's, cloud_phase(cos_theta, g, silver_intensity, silver_spread),
+// which the march computes once a ray.
+NIMBUS_FN float octave_scattering(float tau, float cos_theta, float phase, float powder_strength,
+                                  float g, float silver_intensity, float silver_spread,
+                                  float octaves, float a, float b, float c) {
+  float energy = light_attenuation(tau, cos_theta) * powder(tau, powder_strength) * phase;
+  float silver_g = 0.99f - silver_spread;
+  float reach = 1.0f, weight = 1.0f, shape = 1.0f;
+  for (int i = 1; i < int(octaves); ++i) {
+    reach *= a;
+    weight *= b;
+    shape *= c;
+    energy += weight * exp(-reach * tau) *
+              cloud_phase(cos_theta, g * shape, silver_intensity, 0.99f - silver_g * shape);
+  }
+  return energy;
+}
+
 // ---- light volume: the light cone baked over the cloud layer around the camera ------------
 // A camera-centred box: x and z span +-radius around the camera, each axis warped as
 // log(1 + |d| / k_light_volume_warp_m), so texels grow with distance like the pixels that see

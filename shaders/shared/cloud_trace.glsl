@@ -144,8 +144,13 @@ void main() {
       if (density > 0.0) {
         empty_run = 0;
         float sigma_t = sigma * density;
-        float energy =
-            light_attenuation(tau_light, cos_theta) * powder(tau_light, f.light.powder) * phase;
+        // Single scattering and the multiple-scattering octaves, all from the one tau_light.
+        float energy = octave_scattering(tau_light, cos_theta, phase, f.light.powder,
+                                         f.light.eccentricity, f.light.silver_intensity,
+                                         f.light.silver_spread, f.keys.light_octaves,
+                                         f.keys.light_octave_extinction,
+                                         f.keys.light_octave_contribution,
+                                         f.keys.light_octave_eccentricity);
         // Light scattered many times inside the cloud comes out nearly isotropically; without it a
         // cloud lit from behind the viewer would only see HG's weak back lobe.
         energy += f.light.multiple_scattering * multiple_scattering(tau_light);

@@ -80,7 +80,11 @@
   X(light, powder, Number, "powder", "", 0, 1, 0.6, "strength of the powdered-sugar darkening") \
   X(light, ambient, Number, "ambient", "x", 0, 4, 1, "sky light on the clouds") \
   X(light, precipitation_absorption, Number, "rain absorption", "x", 0, 10, 3, "extra absorption per unit precipitation (darker rain clouds)") \
-  X(light, multiple_scattering, Number, "multiple scattering", "x", 0, 8, 2, "isotropic multiply-scattered light (brightens clouds lit from behind the viewer)") \
+  X(light, multiple_scattering, Number, "multiple scattering", "x", 0, 8, 0, "older isotropic multiply-scattered light, off by default: the reference measured it too bright (docs/quality.md); the octaves replace it") \
+  X(light, octaves, Integer, "octaves", "", 1, 8, 1, "multiple-scattering octaves (Wrenninge 2013); 1 is single scattering only") \
+  X(light, octave_extinction, Number, "octave extinction", "a", 0, 1, 0.5, "octave i sees the optical depth toward the sun times a^i (light that scattered more got deeper); at most light.octave_contribution") \
+  X(light, octave_contribution, Number, "octave contribution", "b", 0, 1, 0.5, "octave i adds b^i of the single-scattered light") \
+  X(light, octave_eccentricity, Number, "octave eccentricity", "c", 0, 1, 0.2, "octave i's phase lobes have c^i of the eccentricity (multiply scattered light is more isotropic)") \
   X(light, cone_length_m, Number, "light cone length", "m", 50, 5000, 600, "length of the light cone toward the sun")
 
 #define NIMBUS_SCENE_KEYS_march(X) \
