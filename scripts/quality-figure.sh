@@ -5,6 +5,10 @@
 # numbers `nimbus compare` prints, with the reference's time. Needs ImageMagick's convert for
 # the side-by-side strips.
 # Usage: scripts/quality-figure.sh [build-dir] [spp] [width] [height]   (build, 128, 160, 90)
+# REFS=dir: take the references from dir (SCENE-ref.exr and the noise volumes they were rendered
+# with) instead of rendering them, and write SCENE-STRIP-strip.png (STRIP=after unless set); the
+# reference panel is then the middle panel of the existing SCENE-strip.png (the reference is
+# deterministic, so it is that very image), and the time column is left empty.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 nimbus="${1:-build}/nimbus"
@@ -14,19 +18,33 @@ out=docs/quality
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
-"$nimbus" bake-noise --out "$work" 2>/dev/null
+refs="${REFS:-}"
+if [ -n "$refs" ]; then
+  noise="$refs"
+else
+  noise="$work"
+  "$nimbus" bake-noise --out "$work" 2>/dev/null
+fi
 size="--width $width --height $height"
 echo "| scene | PSNR linear (dB) | PSNR display (dB) | mean relative luminance error | mean abs log-luminance error | difference white at (display) | reference time (s) |"
 echo "|---|---|---|---|---|---|---|"
 for scene in ${SCENES:-cumulus toward-sun rain sunset stratocumulus}; do
-  "$nimbus" render --noise "$work" --scene "$scene" $size --frames 16 --no-god-rays \
+  "$nimbus" render --noise "$noise" --scene "$scene" $size --frames 16 --no-god-rays \
     --out "$work/$scene-rt.exr" 2>/dev/null
-  "$nimbus" render --noise "$work" --scene "$scene" $size --frames 16 --no-god-rays \
+  "$nimbus" render --noise "$noise" --scene "$scene" $size --frames 16 --no-god-rays \
     --out "$work/$scene-realtime.png" 2>/dev/null
-  start=$(date +%s.%N)
-  "$nimbus" reference --noise "$work" --scene "$scene" $size --spp "$spp" \
-    --out "$work/$scene-ref.exr" --png "$work/$scene-reference.png" 2>/dev/null
-  seconds=$(echo "$(date +%s.%N) - $start" | bc)
+  strip="$out/$scene-strip.png"
+  if [ -n "$refs" ]; then
+    cp "$refs/$scene-ref.exr" "$work/$scene-ref.exr"
+    convert "$strip" -crop "$((width * 3))x$((height * 3))+$((width * 3))+0" +repage \
+      -filter point -resize "${width}x${height}!" "$work/$scene-reference.png"
+    strip="$out/$scene-${STRIP:-after}-strip.png" seconds=""
+  else
+    start=$(date +%s.%N)
+    "$nimbus" reference --noise "$work" --scene "$scene" $size --spp "$spp" \
+      --out "$work/$scene-ref.exr" --png "$work/$scene-reference.png" 2>/dev/null
+    seconds=$(printf %.0f "$(echo "$(date +%s.%N) - $start" | bc)")
+  fi
   linear=$("$nimbus" compare "$work/$scene-ref.exr" "$work/$scene-rt.exr")
   display=$("$nimbus" compare "$work/$scene-ref.exr" "$work/$scene-rt.exr" --space display \
     --diff "$work/$scene-diff.png")
@@ -35,7 +53,7 @@ for scene in ${SCENES:-cumulus toward-sun rain sunset stratocumulus}; do
        "$(value 'mean relative luminance error' <<<"$linear") |" \
        "$(value 'mean abs log-luminance error' <<<"$linear") |" \
        "$(sed -n 's/.*white = error \([0-9.e+-]*\) or more.*/\1/p' <<<"$display") |" \
-       "$(printf %.0f "$seconds") |"
+       "$seconds |"
   convert "$work/$scene-realtime.png" "$work/$scene-reference.png" "$work/$scene-diff.png" +append \
-    +repage -filter point -resize 300% +repage "$out/$scene-strip.png"
+    +repage -filter point -resize 300% +repage "$strip"
 done
