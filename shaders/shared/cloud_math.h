@@ -140,7 +140,7 @@ NIMBUS_FN float powder(float tau, float strength) {
 
 // Multiply scattered sunlight, an isotropic lobe that fades with depth more slowly than single
 // scattering (Wrenninge-style octave: a quarter of the extinction). Not in the thesis; its
-// strength is a scene parameter (light.multiple_scattering, 0 turns it off).
+// strength is a scene parameter (light.multiple_scattering, default 2; 0 turns it off).
 NIMBUS_FN float multiple_scattering(float tau) {
   return exp(-0.25f * tau) / (4.0f * k_pi);
 }

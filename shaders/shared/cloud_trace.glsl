@@ -151,8 +151,8 @@ void main() {
                                          f.keys.light_octave_extinction,
                                          f.keys.light_octave_contribution,
                                          f.keys.light_octave_eccentricity);
-        // The older isotropic multiple-scattering lobe (light.multiple_scattering, 0 by default:
-        // the path-traced reference measured it too bright; the octaves replace it).
+        // The isotropic multiple-scattering lobe (light.multiple_scattering, 2 by default: it keeps
+        // sunlit tops white; docs/quality.md measures what it costs in shadowed bases).
         energy += f.light.multiple_scattering * multiple_scattering(tau_light);
         // Bases get less in-scattered light than tops (Schneider 2017's height term).
         float vertical = pow(saturate(remap(s.h, 0.07, 0.24, 0.25, 1.0)), 0.8);

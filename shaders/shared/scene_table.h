@@ -80,7 +80,7 @@
   X(light, powder, Number, "powder", "", 0, 1, 0.6, "strength of the powdered-sugar darkening") \
   X(light, ambient, Number, "ambient", "x", 0, 4, 1, "sky light on the clouds") \
   X(light, precipitation_absorption, Number, "rain absorption", "x", 0, 10, 3, "extra absorption per unit precipitation (darker rain clouds)") \
-  X(light, multiple_scattering, Number, "multiple scattering", "x", 0, 8, 0, "older isotropic multiply-scattered light, off by default: the reference measured it too bright (docs/quality.md); the octaves replace it") \
+  X(light, multiple_scattering, Number, "multiple scattering", "x", 0, 8, 2, "isotropic multiply-scattered light: keeps sunlit tops white; the reference measures it too bright in shadowed bases, and 0 darkens the whole cloud (docs/quality.md)") \
   X(light, octaves, Integer, "octaves", "", 1, 8, 1, "multiple-scattering octaves (Wrenninge 2013); 1 is single scattering only") \
   X(light, octave_extinction, Number, "octave extinction", "a", 0, 1, 0.5, "octave i sees the optical depth toward the sun times a^i (light that scattered more got deeper); at most light.octave_contribution") \
   X(light, octave_contribution, Number, "octave contribution", "b", 0, 1, 0.5, "octave i adds b^i of the single-scattered light") \
