@@ -11,41 +11,15 @@
 #include <glm/gtc/packing.hpp>
 
 #include "gpu_test_support.h"
+#include "hdr_frame.h"
 #include "renderer/renderer.h"
 
 namespace nimbus {
 namespace {
-using testing::validated_context;
+using testing::Hdr;
+using testing::luminance;
+using testing::render_hdr;
 using testing::ValidationGuard;
-
-Renderer& renderer() {
-  static Renderer r(validated_context());
-  return r;
-}
-
-struct Hdr {
-  uint32_t w = 0, h = 0;
-  std::vector<glm::vec3> pixels;
-  glm::vec3 at(uint32_t x, uint32_t y) const { return pixels[size_t(y) * w + x]; }
-};
-
-double luminance(glm::vec3 c) {
-  return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
-}
-
-// The linear frame after the given frames, every pixel traced (no temporal quarter resolution).
-Hdr render_hdr(Scene scene, uint32_t w, uint32_t h, uint32_t frames = 1) {
-  scene.temporal.enabled = false;
-  RenderResult r = renderer().render({.frame = {.scene = scene, .width = w, .height = h},
-                                      .frames = frames,
-                                      .output = FrameOutput::Hdr});
-  Hdr out{w, h, {}};
-  for (size_t i = 0; i < size_t(w) * h; ++i)
-    out.pixels.emplace_back(glm::unpackHalf1x16(r.hdr[i * 4]),
-                            glm::unpackHalf1x16(r.hdr[i * 4 + 1]),
-                            glm::unpackHalf1x16(r.hdr[i * 4 + 2]));
-  return out;
-}
 
 Scene clear_sky(float sun_elevation) {
   Scene s = default_scene();
@@ -169,7 +143,7 @@ TEST(Atmosphere, FullOvercastHidesTheSunDisc) {
 
 TEST(Atmosphere, LutsAreBakedAgainOnlyWhenTheAtmosphereChanges) {
   ValidationGuard guard;
-  Renderer& r = renderer();
+  Renderer& r = testing::hdr_renderer();
   Scene s = clear_sky(20);
   render_hdr(s, 16, 9);
   const uint32_t transmittance = r.store().productions("transmittance lut");
@@ -226,7 +200,7 @@ TEST(Atmosphere, LiveSkyEditReadsTheAtmosphereTheLutsWereBakedWith) {
   live->sky.turbidity = 6;
   live->sky.ozone = 0.2f;
   auto render = [&](std::shared_ptr<const Scene> with) {
-    return renderer()
+    return testing::hdr_renderer()
         .render({.frame = {.scene = s, .width = 16, .height = 9, .live = with},
                  .frames = 1,
                  .output = FrameOutput::Hdr})

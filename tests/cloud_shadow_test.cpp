@@ -8,49 +8,17 @@
 #include <glm/gtc/packing.hpp>
 
 #include "gpu_test_support.h"
+#include "hdr_frame.h"
 #include "io/image_writer.h"
 #include "renderer/renderer.h"
 #include "test_folder.h"
 
 namespace nimbus {
 namespace {
-using testing::validated_context;
+using testing::Hdr;
+using testing::luminance;
+using testing::render_hdr;
 using testing::ValidationGuard;
-
-Renderer& renderer() {
-  static Renderer r(validated_context());
-  return r;
-}
-
-double luminance(glm::vec3 c) {
-  return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
-}
-
-struct Hdr {
-  uint32_t w = 0, h = 0;
-  std::vector<glm::vec3> pixels;
-  glm::vec3 at(uint32_t x, uint32_t y) const { return pixels[size_t(y) * w + x]; }
-  // Mean luminance of the columns [x0, x1).
-  double columns(uint32_t x0, uint32_t x1) const {
-    double sum = 0;
-    for (uint32_t y = 0; y < h; ++y)
-      for (uint32_t x = x0; x < x1; ++x) sum += luminance(at(x, y));
-    return sum / (double(h) * (x1 - x0));
-  }
-};
-
-Hdr render_hdr(Scene scene, uint32_t w, uint32_t h) {
-  scene.temporal.enabled = false;
-  RenderResult r = renderer().render({.frame = {.scene = scene, .width = w, .height = h},
-                                      .frames = 1,
-                                      .output = FrameOutput::Hdr});
-  Hdr out{w, h, {}};
-  for (size_t i = 0; i < size_t(w) * h; ++i)
-    out.pixels.emplace_back(glm::unpackHalf1x16(r.hdr[i * 4]),
-                            glm::unpackHalf1x16(r.hdr[i * 4 + 1]),
-                            glm::unpackHalf1x16(r.hdr[i * 4 + 2]));
-  return out;
-}
 
 // A camera 800 m up, below the layer, looking straight down; the sun high in the east. The
 // weather image covers the ground east of the camera with cloud (x in [0, 2.5) km of its 5 km
