@@ -31,7 +31,7 @@ struct ReferenceSamples {
   uint32_t max_bounces = 64;
   glm::vec4 environment{0.0f};  // furnace mode (reference_params.h) when w > 0
   bool sky_light = true;        // false: only the sun lights scattered paths
-  float phase_scale = 1.0f;     // 1 / the model phase's integral (reference_phase_scale)
+  float phase_scale = 1.0f;     // 1 / the model phase's integral (cloud_phase_scale)
 };
 
 inline ImageHandle add_reference_pass(RenderGraph& graph, BufferHandle frame_params,

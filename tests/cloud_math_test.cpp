@@ -108,14 +108,15 @@ TEST(CloudMath, HeightGradientVanishesAtShellBottomAndTop) {
   EXPECT_FLOAT_EQ(height_gradient(0.5f, 1.0f), 1.0f);
 }
 
-// One octave is today's single scattering: soft Beer, powder, the dual-lobe phase.
+// One octave is single scattering alone: Beer (with its soft term), powder, the dual-lobe phase.
 TEST(CloudMath, OneOctaveIsSingleScattering) {
   for (float tau : {0.0f, 0.1f, 1.0f, 4.0f, 20.0f})
     for (float mu : {-1.0f, -0.3f, 0.5f, 0.8f, 0.99f}) {
       const float phase = cloud_phase(mu, 0.6f, 0.7f, 0.1f);
-      const float single = light_attenuation(tau, mu) * powder(tau, 0.6f) * phase;
-      EXPECT_EQ(octave_scattering(tau, mu, phase, 0.6f, 0.6f, 0.7f, 0.1f, 1.0f, 0.5f, 0.5f, 0.5f),
-                single)
+      const float single = light_attenuation(tau, mu, 1.0f) * powder(tau, 0.6f) * phase;
+      EXPECT_EQ(
+          octave_scattering(tau, mu, phase, 0.6f, 1.0f, 0.6f, 0.7f, 0.1f, 1.0f, 0.5f, 0.5f, 0.5f),
+          single)
           << tau << " " << mu;
     }
 }
@@ -131,26 +132,26 @@ TEST(CloudMath, OctaveSumStaysUnderTheGeometricBound) {
       float previous_n = 0.0f;
       for (int n = 1; n <= 8; ++n) {
         const float bound =
-            light_attenuation(0.0f, mu) * phase * (1.0f - std::pow(b, float(n))) / (1.0f - b);
+            light_attenuation(0.0f, mu, 1.0f) * phase * (1.0f - std::pow(b, float(n))) / (1.0f - b);
         float previous_tau = INFINITY;
         for (float tau = 0.0f; tau <= 40.0f; tau += 0.25f) {
           const float sum =
-              octave_scattering(tau, mu, phase, 0.0f, g, 0.0f, 0.1f, float(n), a, b, 1.0f);
+              octave_scattering(tau, mu, phase, 0.0f, 1.0f, g, 0.0f, 0.1f, float(n), a, b, 1.0f);
           EXPECT_LE(sum, bound * 1.0001f) << "a " << a << " b " << b << " n " << n;
           EXPECT_LE(sum, previous_tau) << "tau " << tau;
           previous_tau = sum;
         }
         const float at_depth =
-            octave_scattering(5.0f, mu, phase, 0.0f, g, 0.0f, 0.1f, float(n), a, b, 1.0f);
+            octave_scattering(5.0f, mu, phase, 0.0f, 1.0f, g, 0.0f, 0.1f, float(n), a, b, 1.0f);
         EXPECT_GE(at_depth, previous_n) << n;
         previous_n = at_depth;
       }
     }
   // Deep inside (tau 10) eight octaves carry far more light than one: the point of them.
   const float one =
-      octave_scattering(10.0f, mu, phase, 0.0f, g, 0.0f, 0.1f, 1.0f, 0.25f, 0.5f, 1.0f);
+      octave_scattering(10.0f, mu, phase, 0.0f, 1.0f, g, 0.0f, 0.1f, 1.0f, 0.25f, 0.5f, 1.0f);
   const float eight =
-      octave_scattering(10.0f, mu, phase, 0.0f, g, 0.0f, 0.1f, 8.0f, 0.25f, 0.5f, 1.0f);
+      octave_scattering(10.0f, mu, phase, 0.0f, 1.0f, g, 0.0f, 0.1f, 8.0f, 0.25f, 0.5f, 1.0f);
   EXPECT_GT(eight, 3.0f * one);
 }
 
@@ -159,8 +160,8 @@ TEST(CloudMath, OctaveSumStaysUnderTheGeometricBound) {
 TEST(CloudMath, OctaveEccentricityMakesHigherOctavesIsotropic) {
   auto extra = [](float mu, float c) {
     const float phase = cloud_phase(mu, 0.6f, 0.0f, 0.1f);
-    return octave_scattering(2.0f, mu, phase, 0.0f, 0.6f, 0.0f, 0.1f, 2.0f, 0.5f, 0.5f, c) -
-           octave_scattering(2.0f, mu, phase, 0.0f, 0.6f, 0.0f, 0.1f, 1.0f, 0.5f, 0.5f, c);
+    return octave_scattering(2.0f, mu, phase, 0.0f, 1.0f, 0.6f, 0.0f, 0.1f, 2.0f, 0.5f, 0.5f, c) -
+           octave_scattering(2.0f, mu, phase, 0.0f, 1.0f, 0.6f, 0.0f, 0.1f, 1.0f, 0.5f, 0.5f, c);
   };
   EXPECT_NEAR(extra(-1.0f, 0.0f), extra(1.0f, 0.0f), 1e-6f);
   EXPECT_NEAR(extra(-1.0f, 0.0f) / 0.5f / std::exp(-1.0f), 1.0f / (4.0f * k_pi), 1e-5f);
@@ -177,9 +178,16 @@ TEST(CloudMath, CoverageZeroMeansNoCloud) {
 }
 
 TEST(CloudMath, LightAttenuationAndPowder) {
-  EXPECT_FLOAT_EQ(light_attenuation(0.0f, 0.0f), 1.0f);
-  EXPECT_GT(light_attenuation(4.0f, 0.0f), std::exp(-4.0f));  // multiple-scattering floor
-  EXPECT_LT(light_attenuation(4.0f, 1.0f), light_attenuation(4.0f, 0.0f));
+  EXPECT_FLOAT_EQ(light_attenuation(0.0f, 0.0f, 1.0f), 1.0f);
+  EXPECT_GT(light_attenuation(4.0f, 0.0f, 1.0f), std::exp(-4.0f));  // multiple-scattering floor
+  EXPECT_LT(light_attenuation(4.0f, 1.0f, 1.0f), light_attenuation(4.0f, 0.0f, 1.0f));
+  // light.soft_beer 0: Beer's law alone; in between, never below it.
+  for (float tau : {0.0f, 0.5f, 4.0f, 20.0f}) {
+    EXPECT_FLOAT_EQ(light_attenuation(tau, 0.0f, 0.0f), std::exp(-tau));
+    EXPECT_GE(light_attenuation(tau, 0.0f, 0.5f), std::exp(-tau));
+    EXPECT_LE(light_attenuation(tau, 0.0f, 0.5f), light_attenuation(tau, 0.0f, 1.0f));
+  }
+  EXPECT_GT(light_attenuation(4.0f, 0.0f, 0.5f), std::exp(-4.0f));
   EXPECT_FLOAT_EQ(powder(0.0f, 1.0f), 0.0f);  // dark edges at full strength
   EXPECT_FLOAT_EQ(powder(0.0f, 0.0f), 1.0f);
 }

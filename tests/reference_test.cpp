@@ -10,6 +10,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include "gpu_test_support.h"
+#include "renderer/phase_integral.h"
 #include "renderer/reference.h"
 #include "renderer/renderer.h"
 
@@ -42,7 +43,7 @@ ReferenceResult reference(const Scene& scene, uint32_t spp, uint32_t first_sampl
                      .max_bounces = max_bounces,
                      .environment = environment,
                      .sky_light = sky_light,
-                     .phase_scale = reference_phase_scale(scene)};
+                     .phase_scale = cloud_phase_scale(scene)};
   return render_reference(renderer(), request);
 }
 
@@ -66,10 +67,9 @@ double luminance(const std::vector<float>& rgba, size_t pixel) {
 
 TEST(Reference, PhaseScaleNormalisesTheModelPhase) {
   // One lobe: Henyey-Greenstein integrates to 1 already.
-  EXPECT_NEAR(reference_phase_scale(scene_with("cumulus", {"light.silver_intensity=0"})), 1.0,
-              1e-4);
+  EXPECT_NEAR(cloud_phase_scale(scene_with("cumulus", {"light.silver_intensity=0"})), 1.0, 1e-4);
   // With the silver lobe the larger of two lobes integrates to more than the main one.
-  const float scale = reference_phase_scale(embedded_scene("cumulus"));
+  const float scale = cloud_phase_scale(embedded_scene("cumulus"));
   std::printf("cumulus: the model's phase integrates to %.4f\n", 1.0 / scale);
   EXPECT_LT(scale, 0.99f);
   EXPECT_GT(scale, 1.0f / 1.7f);  // never more than both lobes' sum

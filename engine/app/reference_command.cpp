@@ -16,6 +16,7 @@
 #include "io/reference_exr.h"
 #include "io/texture_files.h"
 #include "renderer/frame_limits.h"
+#include "renderer/phase_integral.h"
 #include "renderer/reference.h"
 #include "renderer/renderer.h"
 #include "timing/image_metrics.h"
@@ -96,7 +97,7 @@ int run_reference(const ReferenceOptions& options) {
   request.samples.first_sample = resumed.spp;
   request.samples.max_bounces = options.max_bounces;
   request.samples.sky_light = !options.no_sky_light;
-  request.samples.phase_scale = reference_phase_scale(scene);
+  request.samples.phase_scale = cloud_phase_scale(scene);
   if (options.furnace > 0) request.samples.environment = glm::vec4(glm::vec3(options.furnace), 1);
   try {
     check_reference_limits(renderer, request);

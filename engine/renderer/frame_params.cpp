@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "renderer/phase_integral.h"
 #include "shared/atmosphere.h"
 #include "shared/cloud_math.h"
 
@@ -156,6 +157,8 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.frame = static_cast<uint32_t>(frame);
   p.sky_model =
       scene.sky.model == "preetham" ? NIMBUS_SKY_MODEL_PREETHAM : NIMBUS_SKY_MODEL_ATMOSPHERE;
+  // The march's phase normalised as the reference's (renderer/phase_integral.h).
+  p.phase_scale = scene.light.normalised_phase ? cloud_phase_scale(scene) : 1.0f;
   p.keys = make_scene_keys(scene);
   return p;
 }

@@ -72,22 +72,6 @@ uint32_t reference_samples_per_dispatch(uint32_t width, uint32_t height) {
   return static_cast<uint32_t>(std::clamp<uint64_t>(k_paths_per_dispatch / pixels, 1, 64));
 }
 
-float reference_phase_scale(const Scene& scene) {
-  // 2 pi times the integral over cos theta in [-1, 1], by the midpoint rule on a grid that is
-  // fine where the lobes peak (theta near 0): cos theta = 1 - 2 u^4 puts most points there.
-  constexpr int k_points = 1 << 16;
-  double integral = 0;
-  for (int i = 0; i < k_points; ++i) {
-    const double u = (i + 0.5) / k_points;
-    const double cos_theta = 1.0 - 2.0 * u * u * u * u;
-    const double dcos_du = 8.0 * u * u * u;
-    integral += gpu::cloud_phase(float(cos_theta), scene.light.eccentricity,
-                                 scene.light.silver_intensity, scene.light.silver_spread) *
-                dcos_du / k_points;
-  }
-  return float(1.0 / (2.0 * gpu::k_pi * integral));
-}
-
 void check_reference_limits(Renderer& renderer, const ReferenceRequest& request) {
   ReferenceGraph planned = assemble_reference(renderer, request, HostBuffers::planning_only());
   const Context& context = renderer.context();

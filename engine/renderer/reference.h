@@ -39,11 +39,6 @@ ImageHandle add_reference_passes(RenderGraph& graph, const ReferenceRequest& req
 constexpr uint64_t k_paths_per_dispatch = 16384;
 uint32_t reference_samples_per_dispatch(uint32_t width, uint32_t height);
 
-// 1 / the integral over the sphere of the model's phase (cloud_math.h's cloud_phase) for the
-// scene's light.* keys: 1 without the silver lobe, less with it (0.8 to 1 for the shipped
-// scenes). The reference scales the phase by it so scattering conserves energy.
-float reference_phase_scale(const Scene& scene);
-
 // Called after each dispatch with (samples a pixel done, total).
 using ReferenceProgressFn = std::function<void(uint32_t, uint32_t)>;
 

@@ -124,11 +124,12 @@ NIMBUS_FN float eroded_density(float base, vec3 detail_noise, float h, float ero
 }
 
 // Light reaching a sample through optical depth `tau` toward the sun: Beer's law with a second,
-// softer term for multiple scattering, reduced toward the sun (Schneider 2017).   [5.6]
-NIMBUS_FN float light_attenuation(float tau, float cos_theta) {
-  float soft = exp(-0.25f * tau);
+// softer term for multiple scattering, reduced toward the sun (Schneider 2017), weighted by
+// `soft` in [0, 1] (light.soft_beer: 1 the thesis's model, 0 Beer's law alone).   [5.6]
+NIMBUS_FN float light_attenuation(float tau, float cos_theta, float soft) {
+  float soft_term = exp(-0.25f * tau);
   float t = saturate((cos_theta - 0.7f) / 0.3f);
-  return max(exp(-tau), mix(0.7f * soft, 0.175f * soft, t));
+  return max(exp(-tau), soft * mix(0.7f * soft_term, 0.175f * soft_term, t));
 }
 
 // "Powdered sugar": in-scatter probability grows with the optical depth toward the sun, so
@@ -140,24 +141,26 @@ NIMBUS_FN float powder(float tau, float strength) {
 
 // Multiply scattered sunlight, an isotropic lobe that fades with depth more slowly than single
 // scattering (Wrenninge-style octave: a quarter of the extinction). Not in the thesis; its
-// strength is a scene parameter (light.multiple_scattering, default 2; 0 turns it off).
+// strength is a scene parameter (light.multiple_scattering, default 0 since the octaves: the
+// model before them used 2).
 NIMBUS_FN float multiple_scattering(float tau) {
   return exp(-0.25f * tau) / (4.0f * k_pi);
 }
 
 // Sunlight scattered toward the viewer by a sample at optical depth `tau` toward the sun, as a
 // sum of `octaves` multiple-scattering octaves (Wrenninge 2013, as in Frostbite and Unreal).
-// Octave 0 is the single-scattering term (soft Beer, powder, the dual-lobe phase); octave i >= 1
-// stands for light that scattered more often: it sees the optical depth times a^i (it got deeper),
+// Octave 0 is the single-scattering term (Beer's law with `soft` of the soft term, powder, the
+// dual-lobe phase); octave i >= 1 stands for light that scattered more often: it sees the optical
+// depth times a^i (it got deeper),
 // counts b^i and its phase lobes have c^i of the eccentricity (more isotropic), the silver lobe's
 // g = 0.99 - spread scaled alike. a, b, c in [0, 1], a <= b (the scene loader checks it), octaves
 // in [1, 8]. All octaves reuse the one optical depth the step has: their cost is an exp and a
 // phase each. `phase` is octave 0's, cloud_phase(cos_theta, g, silver_intensity, silver_spread),
 // which the march computes once a ray.
 NIMBUS_FN float octave_scattering(float tau, float cos_theta, float phase, float powder_strength,
-                                  float g, float silver_intensity, float silver_spread,
+                                  float soft, float g, float silver_intensity, float silver_spread,
                                   float octaves, float a, float b, float c) {
-  float energy = light_attenuation(tau, cos_theta) * powder(tau, powder_strength) * phase;
+  float energy = light_attenuation(tau, cos_theta, soft) * powder(tau, powder_strength) * phase;
   float silver_g = 0.99f - silver_spread;
   float reach = 1.0f, weight = 1.0f, shape = 1.0f;
   for (int i = 1; i < int(octaves); ++i) {

@@ -46,6 +46,13 @@ vec3 ambient_at(vec3 bottom, vec3 top, float h, float sunlight) {
   return mix(bottom, top, h) * sunlight * f.light.ambient;
 }
 
+// The part of that sky light a sample inside the cloud still sees: the cloud around it hides the
+// sky. The march knows one optical depth at a sample, `tau` toward the sun, and takes it for the
+// depth toward the sky too: exp(-k tau), k = light.ambient_occlusion in [0, 4] (0: the open
+// sky's light everywhere, which the path-traced reference measures as the largest single excess
+// of light in shadowed bases and thick layers, docs/quality.md; 1 the default).
+float sky_visibility(float tau) { return exp(-f.keys.light_ambient_occlusion * tau); }
+
 // Aerial perspective: the cloud (premultiplied colour, alpha) at `distance_m` seen through the
 // air in front of it, from the froxels at this pixel's uv.
 vec3 through_air(vec3 color, float alpha, vec2 uv, float distance_m, float sunlight) {
@@ -144,22 +151,24 @@ void main() {
       if (density > 0.0) {
         empty_run = 0;
         float sigma_t = sigma * density;
-        // Single scattering and the multiple-scattering octaves, all from the one tau_light.
+        // Single scattering and the multiple-scattering octaves, all from the one tau_light, with
+        // the phase scaled to integrate to 1 (f.phase_scale; octave 0's factor serves them all).
         float energy = octave_scattering(tau_light, cos_theta, phase, f.light.powder,
-                                         f.light.eccentricity, f.light.silver_intensity,
-                                         f.light.silver_spread, f.keys.light_octaves,
-                                         f.keys.light_octave_extinction,
+                                         f.keys.light_soft_beer, f.light.eccentricity,
+                                         f.light.silver_intensity, f.light.silver_spread,
+                                         f.keys.light_octaves, f.keys.light_octave_extinction,
                                          f.keys.light_octave_contribution,
-                                         f.keys.light_octave_eccentricity);
-        // The isotropic multiple-scattering lobe (light.multiple_scattering, 2 by default: it keeps
-        // sunlit tops white; docs/quality.md measures what it costs in shadowed bases).
+                                         f.keys.light_octave_eccentricity) *
+                       f.phase_scale;
+        // The isotropic multiple-scattering lobe (light.multiple_scattering, 0 by default since
+        // the octaves; docs/quality.md measures what 2, the older model, costs in shadowed bases).
         energy += f.light.multiple_scattering * multiple_scattering(tau_light);
         // Bases get less in-scattered light than tops (Schneider 2017's height term).
         float vertical = pow(saturate(remap(s.h, 0.07, 0.24, 0.25, 1.0)), 0.8);
 #ifdef NIMBUS_FLAT_BASES
         vertical = 1.0;  // clouds_flat_bases.comp: for the comparison with the path tracer
 #endif
-        vec3 ambient = ambient_at(ambient_bottom, ambient_top, s.h, sunlight);
+        vec3 ambient = ambient_at(ambient_bottom, ambient_top, s.h, sunlight) * sky_visibility(tau_light);
         vec3 radiance = (sun_at(world, sunlight) * energy * vertical + ambient) / absorb;
         float step_transmittance = exp(-sigma_t * dt);
         color += transmittance * radiance * (1.0 - step_transmittance);

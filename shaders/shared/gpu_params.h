@@ -393,7 +393,7 @@ struct FrameParams {
   uint height;
   uint frame;
   uint sky_model;  // NIMBUS_SKY_MODEL_*: sky.model
-  uint pad1;
+  float phase_scale;  // the cloud phase's factor: 1 / its integral with light.normalised_phase, else 1
   uint pad2;
   AtmosphereParams atmosphere;
   SceneKeys keys;  // last, so adding a key moves no other field
@@ -417,7 +417,7 @@ NIMBUS_OFFSET(FrameParams, width, 408)
 NIMBUS_OFFSET(FrameParams, height, 412)
 NIMBUS_OFFSET(FrameParams, frame, 416)
 NIMBUS_OFFSET(FrameParams, sky_model, 420)
-NIMBUS_OFFSET(FrameParams, pad1, 424)
+NIMBUS_OFFSET(FrameParams, phase_scale, 424)
 NIMBUS_OFFSET(FrameParams, pad2, 428)
 NIMBUS_OFFSET(FrameParams, atmosphere, 432)
 NIMBUS_OFFSET(FrameParams, keys, 496)

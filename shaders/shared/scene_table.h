@@ -79,10 +79,13 @@
   X(light, silver_spread, Number, "silver spread", "", 0, 0.99, 0.1, "width of the silver-lining lobe") \
   X(light, powder, Number, "powder", "", 0, 1, 0.6, "strength of the powdered-sugar darkening") \
   X(light, ambient, Number, "ambient", "x", 0, 4, 1, "sky light on the clouds") \
+  X(light, ambient_occlusion, Number, "ambient occlusion", "x", 0, 4, 1, "how much the cloud around a sample hides the sky from it: sky light times exp(-k tau), tau the optical depth toward the sun; 0 the unoccluded sky (docs/quality.md)") \
   X(light, precipitation_absorption, Number, "rain absorption", "x", 0, 10, 3, "extra absorption per unit precipitation (darker rain clouds)") \
-  X(light, multiple_scattering, Number, "multiple scattering", "x", 0, 8, 2, "isotropic multiply-scattered light: keeps sunlit tops white; the reference measures it too bright in shadowed bases, and 0 darkens the whole cloud (docs/quality.md)") \
-  X(light, octaves, Integer, "octaves", "", 1, 8, 1, "multiple-scattering octaves (Wrenninge 2013); 1 is single scattering only") \
-  X(light, octave_extinction, Number, "octave extinction", "a", 0, 1, 0.5, "octave i sees the optical depth toward the sun times a^i (light that scattered more got deeper); at most light.octave_contribution") \
+  X(light, multiple_scattering, Number, "multiple scattering", "x", 0, 8, 0, "an extra isotropic lobe of multiply-scattered light (the model before the octaves used 2); the reference measures it too bright in shadowed bases (docs/quality.md)") \
+  X(light, soft_beer, Number, "soft Beer term", "x", 0, 1, 0, "weight of Schneider's soft second Beer term in single scattering (1: the thesis's model); the octaves stand for that light instead") \
+  X(light, normalised_phase, Switch, "normalised phase", "on/off", 0, 1, 1, "scale the dual-lobe phase to integrate to 1, as the path-traced reference does (off: 30% brighter with the shipped lobes)") \
+  X(light, octaves, Integer, "octaves", "", 1, 8, 3, "multiple-scattering octaves (Wrenninge 2013); 1 is single scattering only") \
+  X(light, octave_extinction, Number, "octave extinction", "a", 0, 1, 0.25, "octave i sees the optical depth toward the sun times a^i (light that scattered more got deeper); at most light.octave_contribution") \
   X(light, octave_contribution, Number, "octave contribution", "b", 0, 1, 0.5, "octave i adds b^i of the single-scattered light") \
   X(light, octave_eccentricity, Number, "octave eccentricity", "c", 0, 1, 0.2, "octave i's phase lobes have c^i of the eccentricity (multiply scattered light is more isotropic)") \
   X(light, cone_length_m, Number, "light cone length", "m", 50, 5000, 600, "length of the light cone toward the sun")
