@@ -24,6 +24,9 @@ layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D result;
 
 #include "shared/sky.glsl"
 
+// The clip box where a flash changed the light (deviations of this frame's samples nearby).
+const float k_flash_clip_sigma = 0.5;
+
 // Where a world point appeared on the previous frame's screen, in uv; z < 0 when behind it.
 vec3 previous_uv(vec3 world) {
   vec3 d = world - f.prev_camera.position;
@@ -54,6 +57,18 @@ vec4 history_sharp(vec2 uv) {
     for (int i = 0; i < 3; ++i)
       sum += textureLod(history, vec2(xs[i].x, ys[j].x), 0.0) * (xs[i].y * ys[j].y);
   return sum;
+}
+
+// Did the lightning at `world` change since the previous frame (a flash starting, flickering or
+// ending)? Its light is in the history but not in this frame's samples, or the other way round:
+// there the history would leave a ghost of the flash for tens of frames.
+bool lightning_changed_at(vec3 world) {
+  if (f.lightning.changed <= 0.0) return false;
+  for (int k = 0; k < NIMBUS_MAX_BOLTS; ++k)
+    if (f.lightning.bolts[k].w != f.lightning.prev_intensity[k] &&
+        distance(world, f.lightning.bolts[k].xyz) < f.lightning.reach_m)
+      return true;
+  return false;
 }
 
 void main() {
@@ -111,10 +126,16 @@ void main() {
       // otherwise show as an s x s checker where traced and untraced pixels meet.
       float motion = length((prev.xy - (vec2(pixel) + 0.5) / vec2(size)) * vec2(size));
       float gamma = mix(f.temporal.clip_sigma, 1.0, saturate(motion * 0.5));
+      float fresh = saturate(motion * 0.25);
+      // Where a flash changed the light, the history is clipped tight to this frame's samples
+      // and traced pixels take this frame's sample alone.
+      if (lightning_changed_at(world)) {
+        gamma = k_flash_clip_sigma;
+        fresh = 1.0;
+      }
       vec4 box_min = m1 - gamma * sigma - 0.002, box_max = m1 + gamma * sigma + 0.002;
       vec4 past = clamp(scale == 4 ? history_sharp(prev.xy) : textureLod(history, prev.xy, 0.0),
                         box_min, box_max);
-      float fresh = saturate(motion * 0.25);
       // Where traced, this frame's sample joins the running mean (more of it as motion grows);
       // elsewhere the clipped history stands.
       outcome = traced ? mix(past, now, max(f.temporal.blend, fresh)) : past;

@@ -49,6 +49,7 @@ nimbus_test(cloud_math_test LAYERS shared SOURCES cloud_math_test.cpp)
 nimbus_test(preetham_test LAYERS shared SOURCES preetham_test.cpp)
 nimbus_test(atmosphere_math_test LAYERS renderer SOURCES atmosphere_math_test.cpp)
 nimbus_test(frame_params_test LAYERS renderer SOURCES frame_params_test.cpp)
+nimbus_test(lightning_test LAYERS renderer SOURCES lightning_test.cpp)
 nimbus_test(gpu_params_layout_test LAYERS shared SOURCES gpu_params_layout_test.cpp)
 target_link_libraries(gpu_params_layout_test PRIVATE nimbus_shaders)
 nimbus_test(scene_panel_test LAYERS ui SOURCES scene_panel_test.cpp)
@@ -93,6 +94,7 @@ nimbus_test(sequence_test GPU RUNS_BINARY LAYERS io SOURCES sequence_test.cpp)
 nimbus_test(light_volume_test GPU LAYERS renderer SOURCES light_volume_test.cpp)
 nimbus_test(atmosphere_test GPU LAYERS renderer SOURCES atmosphere_test.cpp)
 nimbus_test(cloud_shadow_test GPU LAYERS renderer SOURCES cloud_shadow_test.cpp)
+nimbus_test(lightning_render_test GPU LAYERS renderer SOURCES lightning_render_test.cpp)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

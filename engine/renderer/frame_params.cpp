@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "renderer/lightning.h"
 #include "renderer/phase_integral.h"
 #include "shared/atmosphere.h"
 #include "shared/cloud_math.h"
@@ -147,6 +148,7 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.god_rays.strength = scene.god_rays.strength;
   p.god_rays.samples = scene.god_rays.samples;
   p.god_rays.enabled = scene.god_rays.enabled ? 1.0f : 0.0f;
+  p.lightning = make_lightning_block(scene);
   link_previous(p, nullptr);
   p.flags = 0;
   for (const SceneSwitch& s : scene_switches())
@@ -176,6 +178,12 @@ void link_previous(gpu::FrameParams& p, const gpu::FrameParams* previous) {
   p.prev_camera = from.camera;
   p.wind.prev_offset_m = from.wind.offset_m;
   p.temporal.has_history = previous ? 1.0f : 0.0f;
+  // A flash starting, flickering or ending makes the history stale where its light reaches.
+  p.lightning.changed = 0.0f;
+  for (int k = 0; k < NIMBUS_MAX_BOLTS; ++k) {
+    p.lightning.prev_intensity[k] = from.lightning.bolts[k].w;
+    if (p.lightning.bolts[k].w != from.lightning.bolts[k].w) p.lightning.changed = 1.0f;
+  }
 }
 
 // Generated from NIMBUS_SWITCHES: each row's scene field, flag and benchmark name.

@@ -15,11 +15,12 @@ namespace nimbus {
 gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t height,
                                    uint64_t frame, uint32_t debug_view);
 
-// Copies the camera and wind of the frame before (as it was rendered) into `params`, and marks
-// the history valid; without a previous frame, the history is marked invalid.
 // Every Number, Integer and Switch key of `scene` as FrameParams.keys holds it.
 gpu::SceneKeys make_scene_keys(const Scene& scene);
 
+// Copies the camera, wind and lightning intensities of the frame before (as it was rendered)
+// into `params`, and marks the history valid; without a previous frame, the history is marked
+// invalid.
 void link_previous(gpu::FrameParams& params, const gpu::FrameParams* previous);
 
 // The atmosphere of the scene's sky.* keys (Earth's defaults otherwise), in km

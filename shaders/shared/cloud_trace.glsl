@@ -83,6 +83,58 @@ float light_depth(vec3 world, float h) {
 #endif
 }
 
+// ---- lightning (renderer/lightning.h) ---------------------------------------------------------
+// Rockstar's storms (RDR2, SIGGRAPH 2019): the bolts are point lights whose light the march
+// in-scatters as it does the sun's. Only while a flash is lit (f.lightning.lit, a uniform
+// branch): a frame without one runs none of this.
+
+// How much of the flash a bolt gives: the weather map at the bolt must say storm (coverage times
+// precipitation over ~0.3; both ~0.8 in a thunderstorm, under 0.2 in fair-weather cumulus). Once
+// per ray and bolt.
+vec4 bolt_gates() {
+  vec4 gates = vec4(0.0);
+  for (int k = 0; k < NIMBUS_MAX_BOLTS; ++k) {
+    Point s = locate(f.lightning.bolts[k].xyz);
+    gates[k] = smoothstep(0.15, 0.35, saturate(s.weather.r * f.clouds.coverage) * s.weather.g);
+  }
+  return gates;
+}
+
+// Light of a bolt's channel spreads over this radius (m): the inverse square stays finite at it.
+const float k_bolt_radius_m = 150.0;
+// Flash light reaches a sample through the cloud after many scatterings, mostly forward (g ~
+// 0.85): diffusing, it is lost far more slowly than Beer's law along the straight line would
+// have it (exp(-60) for a bolt 1 km inside a storm cloud of 60/km). The optical depth toward the
+// bolt is scaled by this: 0.03 lets a bolt light ~2 km of dense cloud round it; range 0.01 (the
+// whole cell glows evenly) to 0.1 (a tight glow round the bolt).
+const float k_flash_diffusion = 0.03;
+
+// In-scattered flash light (scene units, before absorption) at `world` seen along `dir`: per lit
+// bolt, its intensity / (d^2 + r^2), faded to 0 at f.lightning.reach_m, through the optical
+// depth of 3 base-shape samples (coarse mip) on the segment to the bolt, with the sun's phase
+// function and isotropic multiple-scattering lobe.
+vec3 flash_light(vec3 world, vec3 dir, vec4 gates) {
+  vec3 sum = vec3(0.0);
+  float reach2 = f.lightning.reach_m * f.lightning.reach_m;
+  for (int k = 0; k < NIMBUS_MAX_BOLTS; ++k) {
+    vec4 bolt = f.lightning.bolts[k];
+    vec3 to = bolt.xyz - world;
+    float d2 = dot(to, to);
+    float window = 1.0 - d2 / reach2;
+    if (bolt.w * gates[k] <= 0.0 || window <= 0.0) continue;
+    float depth = 0.0;
+    for (int i = 0; i < 3; ++i) depth += base_at(locate(world + to * ((float(i) + 0.5) / 3.0)), 2.0);
+    float d = sqrt(d2);
+    float tau = depth * f.clouds.density * d / 3.0 * f.clouds.extinction_per_m * k_flash_diffusion;
+    float cos_theta = dot(dir, to / max(d, 1.0));
+    float energy = cloud_phase(cos_theta, f.light.eccentricity, f.light.silver_intensity,
+                               f.light.silver_spread) * exp(-tau) +
+                   f.light.multiple_scattering * multiple_scattering(tau);
+    sum += bolt.w * gates[k] * window * window / (d2 + k_bolt_radius_m * k_bolt_radius_m) * energy;
+  }
+  return sum * f.lightning.color;
+}
+
 void main() {
   uvec2 cell = gl_GlobalInvocationID.xy;
   uvec2 trace_size =
@@ -122,6 +174,8 @@ void main() {
     int guard = int(steps) * 2 + 8;
     vec3 ambient_bottom = texelFetch(sky_irradiance, ivec2(0, 0), 0).rgb;
     vec3 ambient_top = texelFetch(sky_irradiance, ivec2(1, 0), 0).rgb;
+    bool flash = f.lightning.lit > 0.0;
+    vec4 gates = flash ? bolt_gates() : vec4(0.0);
 
     while (t < span.y && guard-- > 0) {
       ++n_steps;
@@ -170,6 +224,7 @@ void main() {
 #endif
         vec3 ambient = ambient_at(ambient_bottom, ambient_top, s.h, sunlight) * sky_visibility(tau_light);
         vec3 radiance = (sun_at(world, sunlight) * energy * vertical + ambient) / absorb;
+        if (flash) radiance += flash_light(world, dir, gates) / absorb;
         float step_transmittance = exp(-sigma_t * dt);
         color += transmittance * radiance * (1.0 - step_transmittance);
         depth_sum += transmittance * (1.0 - step_transmittance) * t;

@@ -344,6 +344,31 @@ NIMBUS_OFFSET(AtmosphereParams, mie, 16)
 NIMBUS_OFFSET(AtmosphereParams, ozone, 32)
 NIMBUS_OFFSET(AtmosphereParams, shape, 48)
 
+// Lightning (renderer/lightning.h): up to NIMBUS_MAX_BOLTS point lights inside the cloud, each
+// with this frame's flash and the previous frame's (for the reprojection). All zero unless
+// lightning.enabled; `lit` is the trace's one branch, so a frame without a flash costs nothing.
+#define NIMBUS_MAX_BOLTS 4
+NIMBUS_BLOCK(LightningBlock) {
+  vec4 bolts[NIMBUS_MAX_BOLTS];  // xyz: world position (m) of bolt k's latest strike; w: its
+                                 // radiant intensity now (irradiance at 1 m; 0 when dark)
+  vec4 prev_intensity;           // bolt k's w at the previous frame (kept by link_previous)
+  vec3 color;                    // the flash's colour, linear RGB of luminance 1
+  float lit;                     // 1 when any bolt is lit this frame, else 0
+  float reach_m;                 // beyond this distance a bolt's light is left out (and fades to it)
+  float changed;                 // 1 when any bolt's intensity differs from the previous frame's
+  float pad0;
+  float pad1;
+};
+NIMBUS_SIZE(LightningBlock, 112)
+NIMBUS_OFFSET(LightningBlock, bolts, 0)
+NIMBUS_OFFSET(LightningBlock, prev_intensity, 64)
+NIMBUS_OFFSET(LightningBlock, color, 80)
+NIMBUS_OFFSET(LightningBlock, lit, 92)
+NIMBUS_OFFSET(LightningBlock, reach_m, 96)
+NIMBUS_OFFSET(LightningBlock, changed, 100)
+NIMBUS_OFFSET(LightningBlock, pad0, 104)
+NIMBUS_OFFSET(LightningBlock, pad1, 108)
+
 // Every Number, Integer and Switch scene key as the scene file has it (a switch as 0 or 1), under
 // its flattened name: `clouds.coverage` is `keys.clouds_coverage`, `time_s` is `keys.time_s`.
 // Generated from the key table, so a shader that needs a key as-is reads it here with no C++
@@ -396,9 +421,10 @@ struct FrameParams {
   float phase_scale;  // the cloud phase's factor: 1 / its integral with light.normalised_phase, else 1
   uint pad2;
   AtmosphereParams atmosphere;
+  LightningBlock lightning;
   SceneKeys keys;  // last, so adding a key moves no other field
 };
-NIMBUS_SIZE(FrameParams, 496 + sizeof(SceneKeys))
+NIMBUS_SIZE(FrameParams, 608 + sizeof(SceneKeys))
 NIMBUS_OFFSET(FrameParams, camera, 0)
 NIMBUS_OFFSET(FrameParams, prev_camera, 64)
 NIMBUS_OFFSET(FrameParams, sun, 128)
@@ -420,7 +446,8 @@ NIMBUS_OFFSET(FrameParams, sky_model, 420)
 NIMBUS_OFFSET(FrameParams, phase_scale, 424)
 NIMBUS_OFFSET(FrameParams, pad2, 428)
 NIMBUS_OFFSET(FrameParams, atmosphere, 432)
-NIMBUS_OFFSET(FrameParams, keys, 496)
+NIMBUS_OFFSET(FrameParams, lightning, 496)
+NIMBUS_OFFSET(FrameParams, keys, 608)
 
 // Work counted by the cloud pass (storage buffer), to check what each optimisation saves.
 struct CloudCounters {

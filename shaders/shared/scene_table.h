@@ -133,6 +133,18 @@
   X(tonemap, exposure, Number, "exposure", "x", 0.01, 100, 1, "linear exposure before the filmic curve") \
   X(tonemap, auto_exposure, Switch, "auto exposure", "on/off", 0, 1, true, "brighten twilight skies (darker than with the sun ~6 degrees up) as a camera would, up to x1000")
 
+// Thunderstorm lightning (renderer/lightning.h): up to 4 bolts, each a point light inside the
+// cloud that flashes at seeded times; off by default.
+#define NIMBUS_SCENE_KEYS_lightning(X) \
+  X(lightning, enabled, Switch, "enabled", "on/off", 0, 1, false, "lightning flashes inside the storm cell (4 bolts at most, seeded)") \
+  X(lightning, rate_per_min, Number, "rate", "flashes/min", 0.1, 240, 12, "mean flashes per minute, all bolts together") \
+  X(lightning, intensity, Number, "intensity", "", 0, 2000, 40, "flash irradiance 1 km from a bolt, at the flash's peak (scene units: the sun's is sun.intensity)") \
+  X(lightning, temperature_k, Number, "colour temperature", "K", 3000, 30000, 8000, "colour of the flash as a black body's (a bolt's channel is ~8000 K and more: blue-white)") \
+  X(lightning, seed, Integer, "seed", "", 0, 1000000, 1, "seed of the strike times, flickers and positions") \
+  X(lightning, east_km, Number, "cell east", "km", -1000, 1000, 0, "storm cell centre east of the origin (bolts strike within lightning.radius_km of it)") \
+  X(lightning, north_km, Number, "cell north", "km", -1000, 1000, 10, "storm cell centre north of the origin") \
+  X(lightning, radius_km, Number, "cell radius", "km", 0, 50, 4, "bolts strike within this distance of the cell centre")
+
 // The groups in documentation order: GROUP(group, StructName, "panel title") is the member
 // Scene::group of type Scene::StructName with the rows of NIMBUS_SCENE_KEYS_group; TOP(group,
 // "panel title") puts its rows' members on Scene itself (the key is then just the member).
@@ -152,6 +164,7 @@
   GROUP(optimise, Optimise, "Optimisations") \
   GROUP(temporal, Temporal, "Temporal") \
   GROUP(god_rays, GodRays, "God rays") \
+  GROUP(lightning, Lightning, "Lightning") \
   GROUP(tonemap, Tonemap, "Tonemap")
 // clang-format on
 
