@@ -101,6 +101,20 @@ TEST(Lightning, NoGhostOnceTheFlashEnds) {
   double after = 1e9;
   for (uint32_t f = first_dark; f < first_dark + 2; ++f)
     after = std::min(after, compare_rgba8(lit[f], unlit[f]).psnr_db);
+  // The flash's light left in the frames after it, as a fraction of the light it added at its
+  // brightest frame: the mean 8-bit excess over the unlit frame.
+  auto excess = [&](uint32_t f) {
+    double sum = 0;
+    for (size_t i = 0; i < lit[f].size(); ++i) sum += double(lit[f][i]) - double(unlit[f][i]);
+    return sum / double(lit[f].size());
+  };
+  double peak = 0;
+  for (uint32_t f = 6; f < first_dark; ++f) peak = std::max(peak, excess(f));
+  const double ghost = std::max(excess(first_dark), excess(first_dark + 1)) / peak;
+  std::printf("ghost: %.4f of the flash's peak excess\n", ghost);
+  // Measured 0.028 (the history tightened where the flash changed the light); 0.137 with the
+  // reprojection as it was before lightning, which this bound fails.
+  EXPECT_LT(ghost, 0.05);
   std::printf("flash frame %.1f dB from the unlit one; frames %u-%u after the flash: %.1f dB\n",
               during, first_dark, first_dark + 1, after);
   EXPECT_LT(during, 25.0) << "the flash must show";
