@@ -42,3 +42,11 @@ JSON
 convert -delay 4 -loop 0 "$noise"/pan_*.png -resize 480x270 -layers Optimize "$out/pan.gif"
 convert "$noise/pan_08.png" "$noise/pan_24.png" "$noise/pan_40.png" "$noise/pan_47.png" +append \
   -resize 1280x "$out/pan-strip.png"
+
+# Thunderstorm: 2 s of the storm scene in real time (four flashes of its seeded bolts) and one
+# flash at 1280x720.
+"$nimbus" render --noise "$noise" --scene scenes/storm.json --set time_s=3.4 --width 480 \
+  --height 270 --frames 60 --out "$noise/storm_%02d.png"
+convert -delay 3 -loop 0 "$noise"/storm_*.png -layers Optimize "$out/storm.gif"
+"$nimbus" render --noise "$noise" --scene scenes/storm.json --set time_s=3.55 --width 1280 \
+  --height 720 --frames 1 --no-temporal --out "$out/storm-flash.png"

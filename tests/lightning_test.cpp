@@ -52,7 +52,9 @@ TEST(LightningSchedule, KeepsTheRateAndOneFlashPerBolt) {
       Strike st = latest_strike(s, k, t);
       EXPECT_LE(st.time_s, t);
       if (st.time_s != last) {
-        if (last > -1e9) EXPECT_GE(st.time_s - last, k_flash_s) << "bolt " << k;
+        if (last > -1e9) {
+          EXPECT_GE(st.time_s - last, k_flash_s) << "bolt " << k;
+        }
         if (st.time_s >= 0.0) ++strikes;
         last = st.time_s;
       }
