@@ -105,6 +105,14 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
       {"god_rays.enabled", [](Scene& s) -> Field { return &s.god_rays.enabled; }},
       {"god_rays.strength", [](Scene& s) -> Field { return &s.god_rays.strength; }},
       {"god_rays.samples", [](Scene& s) -> Field { return &s.god_rays.samples; }},
+      {"lightning.enabled", [](Scene& s) -> Field { return &s.lightning.enabled; }},
+      {"lightning.rate_per_min", [](Scene& s) -> Field { return &s.lightning.rate_per_min; }},
+      {"lightning.intensity", [](Scene& s) -> Field { return &s.lightning.intensity; }},
+      {"lightning.temperature_k", [](Scene& s) -> Field { return &s.lightning.temperature_k; }},
+      {"lightning.seed", [](Scene& s) -> Field { return &s.lightning.seed; }},
+      {"lightning.east_km", [](Scene& s) -> Field { return &s.lightning.east_km; }},
+      {"lightning.north_km", [](Scene& s) -> Field { return &s.lightning.north_km; }},
+      {"lightning.radius_km", [](Scene& s) -> Field { return &s.lightning.radius_km; }},
       {"tonemap.exposure", [](Scene& s) -> Field { return &s.tonemap.exposure; }},
       {"tonemap.auto_exposure", [](Scene& s) -> Field { return &s.tonemap.auto_exposure; }},
   };
@@ -268,6 +276,7 @@ TEST(SceneKeyRanges, EachKeyLandsInItsOwnMemberAndNowhereElse) {
       case SceneKeyType::Number:
       case SceneKeyType::Integer:
         value = distinctive(k, i, members().size());
+        if (key == "temporal.block") value = 4;  // 2 (the default) or 4 only
         break;
       case SceneKeyType::Switch:
         value = !k.default_switch;
