@@ -112,7 +112,7 @@ TEST(Lightning, NoGhostOnceTheFlashEnds) {
   for (uint32_t f = 6; f < first_dark; ++f) peak = std::max(peak, excess(f));
   const double ghost = std::max(excess(first_dark), excess(first_dark + 1)) / peak;
   std::printf("ghost: %.4f of the flash's peak excess\n", ghost);
-  // Measured 0.011 (the history tightened where the flash changed the light); 0.090 with the
+  // Measured 0.016 (the history tightened where the flash changed the light); 0.126 with the
   // reprojection as it was before lightning, which this bound fails.
   EXPECT_LT(ghost, 0.05);
   std::printf("flash frame %.1f dB from the unlit one; frames %u-%u after the flash: %.1f dB\n",

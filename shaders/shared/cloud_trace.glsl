@@ -111,8 +111,8 @@ const float k_flash_diffusion = 0.03;
 
 // In-scattered flash light (scene units, before absorption) at `world` seen along `dir`: per lit
 // bolt, its intensity / (d^2 + r^2), faded to 0 at f.lightning.reach_m, through the optical
-// depth of 3 base-shape samples (coarse mip) on the segment to the bolt, with the sun's phase
-// function and isotropic multiple-scattering lobe.
+// depth of 3 base-shape samples (coarse mip) on the segment to the bolt, scattered as the sun's
+// light is (the same phase function, octaves and isotropic lobe).
 vec3 flash_light(vec3 world, vec3 dir, vec4 gates) {
   vec3 sum = vec3(0.0);
   float reach2 = f.lightning.reach_m * f.lightning.reach_m;
@@ -127,8 +127,15 @@ vec3 flash_light(vec3 world, vec3 dir, vec4 gates) {
     float d = sqrt(d2);
     float tau = depth * f.clouds.density * d / 3.0 * f.clouds.extinction_per_m * k_flash_diffusion;
     float cos_theta = dot(dir, to / max(d, 1.0));
-    float energy = cloud_phase(cos_theta, f.light.eccentricity, f.light.silver_intensity,
-                               f.light.silver_spread) * exp(-tau) +
+    float phase = cloud_phase(cos_theta, f.light.eccentricity, f.light.silver_intensity,
+                              f.light.silver_spread);
+    float energy = octave_scattering(tau, cos_theta, phase, f.light.powder, f.keys.light_soft_beer,
+                                     f.light.eccentricity, f.light.silver_intensity,
+                                     f.light.silver_spread, f.keys.light_octaves,
+                                     f.keys.light_octave_extinction,
+                                     f.keys.light_octave_contribution,
+                                     f.keys.light_octave_eccentricity) *
+                       f.phase_scale +
                    f.light.multiple_scattering * multiple_scattering(tau);
     sum += bolt.w * gates[k] * window * window / (d2 + k_bolt_radius_m * k_bolt_radius_m) * energy;
   }
