@@ -44,6 +44,8 @@ nimbus_add_shader_library(nimbus_shaders NAMESPACE nimbus::shaders
 
 file(GLOB NIMBUS_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
 nimbus_embed_text(nimbus_scenes NAMESPACE nimbus::scenes FILES ${NIMBUS_SCENE_FILES})
+file(GLOB NIMBUS_PROFILE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/profiles/*.json)
+nimbus_embed_text(nimbus_profiles NAMESPACE nimbus::profiles FILES ${NIMBUS_PROFILE_FILES})
 
 # ---- the layers, lowest first (docs/architecture.md draws them) -----------------------------
 # Each is a library of the .cpp files in its folders; a layer may include only the layers it
@@ -53,7 +55,7 @@ nimbus_layer(shared DIRS shaders/shared LIBS glm::glm)
 nimbus_layer(vk DIRS engine/vk LIBS Vulkan::Vulkan glm::glm)
 nimbus_layer(graph DIRS engine/graph USES vk LIBS nlohmann_json::nlohmann_json)
 nimbus_layer(io DIRS engine/io USES vk shared
-  LIBS OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::STB nimbus_scenes)
+  LIBS OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::STB nimbus_scenes nimbus_profiles)
 nimbus_layer(timing DIRS engine/timing USES io vk shared LIBS nlohmann_json::nlohmann_json)
 nimbus_layer(passes DIRS passes USES graph shared)
 nimbus_layer(renderer DIRS engine/renderer USES passes io timing LIBS nimbus_shaders)

@@ -32,6 +32,12 @@ done
 convert docs/gallery/atmosphere/sky-preetham.png docs/gallery/atmosphere/sky-atmosphere.png \
   -resize 640x360 +append docs/gallery/atmosphere/sky-models.png
 
+# One image per cloud genus of the genera profile table (scene files beside them).
+for scene in docs/gallery/genera/*.json; do
+  "$nimbus" render --noise "$noise" --scene "$scene" --width 1280 --height 720 --frames 8 \
+    --out "docs/gallery/genera/$(basename "$scene" .json).png"
+done
+
 # Moving camera: the default scene panning 1 degree a frame while the wind blows.
 cat > "$noise/pan.json" <<'JSON'
 { "camera": { "pitch_deg": 10, "yaw_deg": -20 }, "sun": { "elevation_deg": 30, "azimuth_deg": 200 },

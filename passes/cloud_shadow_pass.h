@@ -30,6 +30,7 @@ inline ImageHandle add_cloud_shadow_pass(RenderGraph& graph, BufferHandle frame_
       .sampled_read(textures.noise2d, SamplerKind::LinearRepeat)
       .sampled_read(textures.weather, SamplerKind::LinearRepeat)
       .storage_write(map)
+      .sampled_read(textures.profiles)
       .execute([=](PassContext& ctx) {
         ctx.dispatch(PassContext::groups(size, NIMBUS_TILE),
                      PassContext::groups(size, NIMBUS_TILE));

@@ -65,7 +65,8 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
   if (light_volume) pass.sampled_read(*light_volume);  // LinearClamp: the box's faces extend out
   pass.sampled_read(atmosphere.transmittance)
       .sampled_read(atmosphere.irradiance)
-      .sampled_read(atmosphere.aerial);
+      .sampled_read(atmosphere.aerial)
+      .sampled_read(textures.profiles);
   pass.execute([=](PassContext& ctx) {
     ctx.dispatch(PassContext::groups(w, NIMBUS_TRACE_GROUP_X),
                  PassContext::groups(h, NIMBUS_TRACE_GROUP_Y));

@@ -40,6 +40,7 @@ inline ImageHandle add_light_volume_pass(RenderGraph& graph, BufferHandle frame_
       .sampled_read(textures.weather, SamplerKind::LinearRepeat)
       .storage_write(volume)
       .storage_read_write(counters)
+      .sampled_read(textures.profiles)
       .execute([=](PassContext& ctx) {
         ctx.dispatch(PassContext::groups(desc.width, 4), PassContext::groups(desc.height, 4),
                      PassContext::groups(desc.depth, 4));

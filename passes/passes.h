@@ -13,10 +13,11 @@ namespace nimbus {
 // The cloud model's persistent textures (graph.create_persistent_image): made once per key and
 // kept across frames and graphs.
 struct CloudTextureHandles {
-  ImageHandle base;     // 128^3 RGBA8 with mips: Perlin-Worley + Worley fBm
-  ImageHandle detail;   // 32^3 RGBA8 with mips: Worley fBm
-  ImageHandle noise2d;  // 256^2 RGBA8: curl (RG), cirrus (B)
-  ImageHandle weather;  // coverage, precipitation, type
+  ImageHandle base;      // 128^3 RGBA8 with mips: Perlin-Worley + Worley fBm
+  ImageHandle detail;    // 32^3 RGBA8 with mips: Worley fBm
+  ImageHandle noise2d;   // 256^2 RGBA8: curl (RG), cirrus (B)
+  ImageHandle weather;   // coverage, precipitation, type
+  ImageHandle profiles;  // the genus profile LUT (renderer/profile_lut.h): density, erosion
 };
 
 }  // namespace nimbus

@@ -55,6 +55,7 @@ inline ImageHandle add_reference_pass(RenderGraph& graph, BufferHandle frame_par
       .sampled_read(lights.sky)
       .history_read(sum)
       .storage_write(sum)
+      .sampled_read(textures.profiles)
       .execute([=](PassContext& ctx) {
         const uint64_t done = ctx.frame() * samples.per_dispatch;
         gpu::ReferenceParams p{};

@@ -13,6 +13,7 @@ layout(set = 0, binding = 2) uniform sampler3D detail_noise;
 layout(set = 0, binding = 3) uniform sampler2D noise_2d;
 layout(set = 0, binding = 4) uniform sampler2D weather_map;
 layout(set = 0, binding = 5, r32f) uniform writeonly image2D shadow_map;
+layout(set = 0, binding = 6) uniform sampler2D cloud_profiles;  // renderer/profile_lut.h
 
 #include "shared/cloud_density.glsl"
 #include "shared/cloud_shadow.glsl"

@@ -15,6 +15,7 @@ layout(set = 0, binding = 3) uniform sampler2D noise_2d;
 layout(set = 0, binding = 4) uniform sampler2D weather_map;
 layout(set = 0, binding = 5, r32f) uniform writeonly image3D light_volume;
 layout(set = 0, binding = 6) buffer Counters { CloudCounters counters; };
+layout(set = 0, binding = 7) uniform sampler2D cloud_profiles;  // renderer/profile_lut.h
 
 #include "shared/cloud_density.glsl"
 

@@ -25,6 +25,7 @@ layout(set = 0, binding = 8) uniform sampler3D aerial_perspective;
 layout(set = 0, binding = 9) uniform sampler2D sky;       // the real-time frame's sky image
 layout(set = 0, binding = 10) uniform sampler2D previous;  // the sum so far (history)
 layout(set = 0, binding = 11, rgba32f) uniform writeonly image2D sum_out;
+layout(set = 0, binding = 12) uniform sampler2D cloud_profiles;  // renderer/profile_lut.h
 layout(push_constant) uniform Push { ReferenceParams p; };
 
 #include "shared/sky.glsl"

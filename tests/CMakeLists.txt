@@ -46,6 +46,7 @@ target_link_libraries(shader_bindings_test PRIVATE nimbus_shaders)
 nimbus_test(gpu_graph_test GPU LAYERS graph shared SOURCES gpu_graph_test.cpp)
 nimbus_test(scene_test LAYERS io SOURCES scene_test.cpp)
 nimbus_test(cloud_math_test LAYERS shared SOURCES cloud_math_test.cpp)
+nimbus_test(cloud_profiles_test LAYERS renderer SOURCES cloud_profiles_test.cpp)
 nimbus_test(preetham_test LAYERS shared SOURCES preetham_test.cpp)
 nimbus_test(atmosphere_math_test LAYERS renderer SOURCES atmosphere_math_test.cpp)
 nimbus_test(frame_params_test LAYERS renderer SOURCES frame_params_test.cpp)
@@ -93,6 +94,8 @@ nimbus_test(sequence_test GPU RUNS_BINARY LAYERS io SOURCES sequence_test.cpp)
 nimbus_test(light_volume_test GPU LAYERS renderer SOURCES light_volume_test.cpp)
 nimbus_test(atmosphere_test GPU LAYERS renderer SOURCES atmosphere_test.cpp)
 nimbus_test(cloud_shadow_test GPU LAYERS renderer SOURCES cloud_shadow_test.cpp)
+nimbus_test(cloud_genera_test GPU LAYERS renderer SOURCES cloud_genera_test.cpp)
+nimbus_test(profile_cli_test GPU RUNS_BINARY LAYERS io SOURCES profile_cli_test.cpp)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

@@ -219,6 +219,10 @@ bool ensure_graph(Renderer& renderer, Window& window, UiLayer* ui, DemoState& st
     std::fprintf(stderr, "nimbus: %s\n", e.what());
     *state.live = state.defaults;
     return false;
+  } catch (const SceneError& e) {  // a clouds.profiles table typed in that is not there or bad
+    std::fprintf(stderr, "nimbus: %s\n", e.what());
+    *state.live = state.defaults;
+    return false;
   }
   g.key = key;
   g.generation = window.generation();

@@ -10,6 +10,7 @@
 #include "app/demo_input.h"
 #include "io/atomic_file.h"
 #include "ui/key_bindings.h"
+#include "ui/profile_plot.h"
 #include "ui/scene_changes.h"
 #include "ui/scene_panel.h"
 #include "ui/solar_position.h"
@@ -184,6 +185,7 @@ void draw_demo_ui(const Context& context, const Window& window, float scale, Dem
   draw_time_section(state);
   draw_camera_section(state);
   draw_scene_panels(*state.live);
+  draw_profile_plot(*state.live);
   if (ImGui::CollapsingHeader("Debug view")) draw_debug_view_combo(state.view);
   draw_timing_section(state);
   ImGui::PopItemWidth();

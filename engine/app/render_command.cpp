@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/output_targets.h"
 #include "app/progress.h"
+#include "io/cloud_profiles.h"
 #include "io/image_writer.h"
 #include "io/scene.h"
 #include "io/texture_files.h"
@@ -38,6 +39,14 @@ void check_scene_files(const Scene& scene) {
     try {
       load_weather_image(scene.folder / scene.weather.image);
     } catch (const IoError& e) {
+      throw InputError(e.what());
+    }
+  }
+  // Likewise a missing or invalid profile table (clouds.profiles).
+  if (!scene.clouds.profiles.empty()) {
+    try {
+      load_profile_table(scene);
+    } catch (const SceneError& e) {
       throw InputError(e.what());
     }
   }

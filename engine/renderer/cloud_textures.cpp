@@ -5,6 +5,7 @@
 #include "passes/texture_transfer_pass.h"
 #include "passes/weather_pass.h"
 #include "renderer/frame_params.h"
+#include "renderer/profile_lut.h"
 
 namespace nimbus {
 namespace fs = std::filesystem;
@@ -61,6 +62,7 @@ CloudTextureHandles add_cloud_textures(RenderGraph& graph, const Scene& scene,
         {.width = loaded.width, .height = loaded.height, .format = VK_FORMAT_R8G8B8A8_UNORM},
         loaded.pixels, staging);
   }
+  t.profiles = add_profile_texture(graph, scene, buffers);
   return t;
 }
 

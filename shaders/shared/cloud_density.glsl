@@ -1,6 +1,7 @@
 // The cloud density field and the light cone toward the sun, shared by the cloud trace
 // (clouds.comp) and the light volume that bakes the cone (light_volume.comp). Needs `f`
-// (FrameParams) and the samplers base_noise, detail_noise, noise_2d and weather_map in scope.
+// (FrameParams) and the samplers base_noise, detail_noise, noise_2d, weather_map and
+// cloud_profiles (the genus profile LUT) in scope.
 // Counts its work in n_density, n_cheap and n_light.   [5.2-5.6, 6.5-6.6, 7.3]
 #ifndef NIMBUS_CLOUD_DENSITY_GLSL
 #define NIMBUS_CLOUD_DENSITY_GLSL
@@ -15,6 +16,7 @@ struct Point {
   vec3 p;        // noise-space position (m): x, height above ground, z, moved by the wind
   float h;       // relative height in the shell, [0, 1]
   vec3 weather;  // coverage, precipitation, type
+  vec2 profile;  // the genus profile here: height gradient, erosion multiplier (f.profiles only)
 };
 
 // Height above the (curved) ground of a world point.
@@ -30,12 +32,19 @@ Point locate(vec3 world) {
   vec2 xz = world.xz - f.wind.offset_m - f.wind.direction * f.wind.skew_m * s.h;
   s.p = vec3(xz.x, height - f.wind.rise_m, xz.y);
   s.weather = textureLod(weather_map, xz * f.weather.frequency, 0.0).rgb;
+  // clouds.genus_type >= 0: one genus (profile row) for the whole sky.
+  if (f.keys.clouds_genus_type >= 0.0) s.weather.b = f.keys.clouds_genus_type;
+  s.profile = vec2(0.0, 1.0);
+  if (f.profiles != 0u) s.profile = textureLod(cloud_profiles, profile_lut_uv(s.h, s.weather.b), 0.0).rg;
   return s;
 }
 
+// The base shape, its height gradient from the profile LUT when the scene names a table, else
+// the classic analytic gradients (the default look, kept exactly).
 float base_at(Point s, float lod) {
   vec4 noise = textureLod(base_noise, s.p * f.noise.base_frequency, lod);
   float coverage = saturate(s.weather.r * f.clouds.coverage);
+  if (f.profiles != 0u) return base_density_graded(noise, s.profile.x, coverage);
   return base_density(noise, s.h, s.weather.b, coverage);
 }
 
@@ -50,7 +59,8 @@ float density_from_base(Point s, float base, float lod) {
   vec2 curl = textureLod(noise_2d, s.p.xz * f.noise.curl_frequency, 0.0).rg * 2.0 - 1.0;
   vec3 q = s.p + vec3(curl.x, 0.0, curl.y) * f.noise.curl_strength_m * (1.0 - s.h);
   vec3 detail = textureLod(detail_noise, q * f.noise.detail_frequency, lod).rgb;
-  return eroded_density(base, detail, s.h, f.clouds.erosion) * f.clouds.density;
+  float erosion = f.profiles != 0u ? f.clouds.erosion * s.profile.y : f.clouds.erosion;
+  return eroded_density(base, detail, s.h, erosion) * f.clouds.density;
 }
 
 float density_at(Point s, float lod) { return density_from_base(s, base_at(s, lod), lod); }

@@ -107,13 +107,30 @@ NIMBUS_FN float height_gradient(float h, float type) {
   return saturate(remap(h, p.x, p.y, 0.0f, 1.0f)) * saturate(remap(h, p.z, p.w, 1.0f, 0.0f));
 }
 
-// Base shape: Perlin-Worley dilated by the low-frequency Worley fBm, then the height gradient,
-// then coverage (which also scales: thin where coverage is low).   [5.2, 6.5]
-NIMBUS_FN float base_density(vec4 base_noise, float h, float type, float coverage) {
+// Base shape: Perlin-Worley dilated by the low-frequency Worley fBm, then the height gradient
+// `gradient` in [0, 1], then coverage (which also scales: thin where coverage is low).   [5.2, 6.5]
+NIMBUS_FN float base_density_graded(vec4 base_noise, float gradient, float coverage) {
   float fbm = 0.625f * base_noise.y + 0.25f * base_noise.z + 0.125f * base_noise.w;
   float base = saturate(remap(base_noise.x, -(1.0f - fbm), 1.0f, 0.0f, 1.0f));
-  base *= height_gradient(h, type);
+  base *= gradient;
   return saturate(remap(base, 1.0f - coverage, 1.0f, 0.0f, 1.0f)) * coverage;
+}
+
+// The same with the classic gradients.
+NIMBUS_FN float base_density(vec4 base_noise, float h, float type, float coverage) {
+  return base_density_graded(base_noise, height_gradient(h, type), coverage);
+}
+
+// ---- the genus profile LUT (renderer/profile_lut.h) -----------------------------------------
+// 128 relative heights (x) by 64 weather types (y), RGBA8: R the height gradient, G the erosion
+// multiplier. Texel centres sit on the grid's nodes: texel 0 is h = 0 (type 0), the last h = 1.
+NIMBUS_CONST float k_profile_lut_heights = 128.0f;
+NIMBUS_CONST float k_profile_lut_types = 64.0f;
+
+// Texture coordinates of relative height `h` and weather type `type`, both in [0, 1].
+NIMBUS_FN vec2 profile_lut_uv(float h, float type) {
+  return vec2((saturate(h) * (k_profile_lut_heights - 1.0f) + 0.5f) / k_profile_lut_heights,
+              (saturate(type) * (k_profile_lut_types - 1.0f) + 0.5f) / k_profile_lut_types);
 }
 
 // Detail erosion: wispy at the bottom, billowy at the top.   [5.2, 6.5]  erosion in [0, 1].

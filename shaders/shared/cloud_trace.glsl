@@ -26,6 +26,7 @@ layout(set = 0, binding = 9) uniform sampler3D light_volume;  // light_volume.co
 layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING) uniform sampler2D transmittance_lut;
 layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING + 1) uniform sampler2D sky_irradiance;
 layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING + 2) uniform sampler3D aerial_perspective;
+layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING + 3) uniform sampler2D cloud_profiles;
 
 #include "shared/sky.glsl"
 

@@ -394,7 +394,7 @@ struct FrameParams {
   uint frame;
   uint sky_model;  // NIMBUS_SKY_MODEL_*: sky.model
   float phase_scale;  // the cloud phase's factor: 1 / its integral with light.normalised_phase, else 1
-  uint pad2;
+  uint profiles;      // 1: clouds.profiles names a table, sampled from the profile LUT; 0: classic
   AtmosphereParams atmosphere;
   SceneKeys keys;  // last, so adding a key moves no other field
 };
@@ -418,7 +418,7 @@ NIMBUS_OFFSET(FrameParams, height, 412)
 NIMBUS_OFFSET(FrameParams, frame, 416)
 NIMBUS_OFFSET(FrameParams, sky_model, 420)
 NIMBUS_OFFSET(FrameParams, phase_scale, 424)
-NIMBUS_OFFSET(FrameParams, pad2, 428)
+NIMBUS_OFFSET(FrameParams, profiles, 428)
 NIMBUS_OFFSET(FrameParams, atmosphere, 432)
 NIMBUS_OFFSET(FrameParams, keys, 496)
 

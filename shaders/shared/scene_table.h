@@ -56,7 +56,9 @@
   X(clouds, coverage, Number, "coverage", "x", 0, 2, 1, "scales the weather map's coverage") \
   X(clouds, density, Number, "density", "x", 0, 10, 1, "scales the density everywhere") \
   X(clouds, extinction_per_km, Number, "extinction", "1/km", 1, 500, 40, "extinction at density 1 (how quickly light is lost)") \
-  X(clouds, erosion, Number, "erosion", "", 0, 1, 0.6, "how much detail noise eats into the edges")
+  X(clouds, erosion, Number, "erosion", "", 0, 1, 0.6, "how much detail noise eats into the edges") \
+  X(clouds, profiles, Text, "profiles", "path", 0, 0, "", "cloud-genus profile table (JSON: density and erosion over height per weather type, docs/cloud-model.md); relative to the scene file, profiles/NAME.json also finds the shipped tables; empty: the classic three gradients") \
+  X(clouds, genus_type, Number, "genus type", "", -1, 1, -1, "weather type (profile row) for the whole sky, in [0, 1]; below 0 the weather map's B channel decides")
 
 #define NIMBUS_SCENE_KEYS_noise(X) \
   X(noise, base_period_km, Number, "base period", "km", 1, 200, 14, "tile size of the base-shape volume") \

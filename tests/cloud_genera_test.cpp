@@ -1,0 +1,77 @@
+// Each genus of the shipped genera table (scenes/profiles/genera.json) puts its cloud where its
+// profile says: in a tall shell (1-11 km) under full coverage, with clouds.genus_type holding one
+// genus over the whole sky, a level ray from a camera inside the genus's layer meets cloud and one
+// from a height its profile leaves empty meets none (the density debug view, through the LUT the
+// shaders sample; without the LUT the altostratus, altocumulus, congestus and anvil rows fail).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "hdr_frame.h"
+
+namespace nimbus {
+namespace {
+using testing::ValidationGuard;
+
+// The density view (1 - exp(-2 * integrated density / km)) of level rays, the two middle rows of
+// a narrow view, from a camera at `altitude_km` in the sky of genus `type`.
+double level_density(float type, float altitude_km) {
+  Scene s = scene_defaults();
+  s.clouds.bottom_km = 1;
+  s.clouds.top_km = 11;
+  s.clouds.profiles = "profiles/genera.json";
+  s.clouds.genus_type = type;
+  s.clouds.coverage = 2;
+  s.weather.coverage_bias = 1;  // overcast everywhere: the profile alone decides the height
+  s.camera.altitude_m = altitude_km * 1000;
+  s.camera.pitch_deg = 0;
+  s.camera.fov_deg = 10;
+  s.march.max_distance_km = 20;
+  s.march.jitter = false;
+  s.temporal.enabled = false;
+  const uint32_t w = 32, h = 18;
+  RenderResult r = testing::hdr_renderer().render(
+      {.frame = {.scene = s, .width = w, .height = h, .debug_view = NIMBUS_VIEW_DENSITY},
+       .frames = 1,
+       .output = FrameOutput::Hdr});
+  double sum = 0;
+  for (uint32_t y = h / 2 - 1; y <= h / 2; ++y)
+    for (uint32_t x = 0; x < w; ++x) sum += glm::unpackHalf1x16(r.hdr[(size_t(y) * w + x) * 4]);
+  return sum / (2.0 * w);
+}
+
+struct Genus {
+  const char* name;
+  float type;
+  std::vector<float> inside_km, outside_km;  // camera heights in and clear of its layer
+};
+class CloudGenera : public ::testing::TestWithParam<Genus> {};
+
+TEST_P(CloudGenera, DensityColumnHasTheProfilesHeightRange) {
+  ValidationGuard guard;
+  const Genus& g = GetParam();
+  for (float km : g.inside_km) {
+    const double d = level_density(g.type, km);
+    std::printf("%s at %.2f km: %.3f (inside)\n", g.name, km, d);
+    EXPECT_GT(d, 0.1) << g.name << " at " << km << " km";
+  }
+  for (float km : g.outside_km) {
+    const double d = level_density(g.type, km);
+    std::printf("%s at %.2f km: %.3f (outside)\n", g.name, km, d);
+    EXPECT_LT(d, 0.01) << g.name << " at " << km << " km";
+  }
+}
+
+// Heights from genera.json (relative height r is 1 + 10 r km).
+INSTANTIATE_TEST_SUITE_P(Genera, CloudGenera,
+                         ::testing::Values(Genus{"stratus", 0.0f, {1.25f}, {2.5f}},
+                                           Genus{"stratocumulus", 0.17f, {1.4f}, {3.5f}},
+                                           Genus{"altostratus", 0.33f, {5.95f}, {3.0f, 8.0f}},
+                                           Genus{"altocumulus", 0.5f, {5.1f}, {3.0f, 7.0f}},
+                                           Genus{"cumulus", 0.67f, {2.0f}, {5.5f}},
+                                           Genus{"congestus", 0.83f, {5.0f}, {9.5f}},
+                                           Genus{"cumulonimbus", 1.0f, {5.0f, 9.5f}, {}}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace nimbus
