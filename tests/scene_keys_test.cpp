@@ -50,6 +50,8 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
       {"clouds.density", [](Scene& s) -> Field { return &s.clouds.density; }},
       {"clouds.extinction_per_km", [](Scene& s) -> Field { return &s.clouds.extinction_per_km; }},
       {"clouds.erosion", [](Scene& s) -> Field { return &s.clouds.erosion; }},
+      {"clouds.profiles", [](Scene& s) -> Field { return &s.clouds.profiles; }},
+      {"clouds.genus_type", [](Scene& s) -> Field { return &s.clouds.genus_type; }},
       {"noise.base_period_km", [](Scene& s) -> Field { return &s.noise.base_period_km; }},
       {"noise.detail_period_km", [](Scene& s) -> Field { return &s.noise.detail_period_km; }},
       {"noise.curl_period_km", [](Scene& s) -> Field { return &s.noise.curl_period_km; }},

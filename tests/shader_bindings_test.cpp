@@ -14,11 +14,17 @@
 #include "passes/noise_bake_pass.h"
 #include "passes/weather_pass.h"
 #include "renderer/frame_graph.h"
+#include "renderer/profile_lut.h"
 #include "renderer/reference.h"
 #include "renderer/renderer.h"
 
 namespace nimbus {
 namespace {
+
+// The profile LUT as a persistent image the graph finds already made (no upload, no GPU).
+ImageHandle profile_lut_stand_in(RenderGraph& graph) {
+  return graph.create_persistent_image("profile LUT", profile_lut_desc(), "test");
+}
 
 // The frame `nimbus render` builds on its first run: noise bake with mip chains, weather map,
 // then the frame passes.
@@ -27,6 +33,7 @@ RenderGraph real_frame(bool temporal, uint32_t debug_view, bool light_volume = f
   CloudTextureHandles textures;
   add_noise_bake_passes(graph, textures);
   textures.weather = add_weather_pass(graph, gpu::WeatherParams{.size = 512});
+  textures.profiles = profile_lut_stand_in(graph);
   FrameSettings settings{.scene = default_scene(), .width = 96, .height = 54};
   settings.scene.temporal.enabled = temporal;
   settings.scene.optimise.light_volume = light_volume;
@@ -58,7 +65,8 @@ TEST(ShaderBindings, ReflectionGivesBindingsTypesAndPushConstantSizes) {
   const DescriptorType U = DescriptorType::UniformBuffer, T = DescriptorType::SampledImage,
                        I = DescriptorType::StorageImage, B = DescriptorType::StorageBuffer;
   // ..., then the atmosphere's transmittance LUT, sky irradiance and aerial perspective.
-  const std::vector<DescriptorType> want = {U, T, T, T, T, I, I, B, I, T, T, T};
+  // ..., then the genus profile LUT.
+  const std::vector<DescriptorType> want = {U, T, T, T, T, I, I, B, I, T, T, T, T};
   ASSERT_EQ(clouds.bindings.size(), want.size());
   for (uint32_t i = 0; i < want.size(); ++i) {
     EXPECT_EQ(clouds.bindings[i].set, 0u);
@@ -144,6 +152,7 @@ TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
     CloudTextureHandles textures;
     add_noise_bake_passes(graph, textures);
     textures.weather = add_weather_pass(graph, gpu::WeatherParams{.size = 512});
+    textures.profiles = profile_lut_stand_in(graph);
     FrameSettings settings{.scene = default_scene(), .width = 32, .height = 18};
     settings.flat_bases = true;
     build_frame_graph(graph, settings, textures);
@@ -158,6 +167,7 @@ TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
     CloudTextureHandles textures;
     add_noise_bake_passes(graph, textures);
     textures.weather = add_weather_pass(graph, gpu::WeatherParams{.size = 512});
+    textures.profiles = profile_lut_stand_in(graph);
     add_reference_passes(graph, {.scene = default_scene(), .width = 32, .height = 18}, textures);
     size_t with_shader = 0;
     for (const PassDecl& pass : graph.passes())

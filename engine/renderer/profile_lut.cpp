@@ -12,6 +12,12 @@ uint8_t to_unorm8(float v) {
 }
 }  // namespace
 
+ImageDesc profile_lut_desc() {
+  return {.width = k_profile_lut_width,
+          .height = k_profile_lut_height,
+          .format = VK_FORMAT_R8G8B8A8_UNORM};
+}
+
 std::vector<uint8_t> bake_profile_lut(const ProfileTable& table) {
   std::vector<uint8_t> lut(size_t(k_profile_lut_width) * k_profile_lut_height * 4);
   for (uint32_t y = 0; y < k_profile_lut_height; ++y) {
@@ -57,11 +63,7 @@ ProfileTable scene_profile_table(const Scene& scene) {
 ImageHandle add_profile_texture(RenderGraph& graph, const Scene& scene, HostBuffers& buffers) {
   const std::vector<uint8_t> lut = bake_profile_lut(scene_profile_table(scene));
   BufferHandle staging = buffers.upload(graph, "profile LUT staging", lut);
-  return add_upload_pass(graph, "profile LUT",
-                         {.width = k_profile_lut_width,
-                          .height = k_profile_lut_height,
-                          .format = VK_FORMAT_R8G8B8A8_UNORM},
-                         lut, staging);
+  return add_upload_pass(graph, "profile LUT", profile_lut_desc(), lut, staging);
 }
 
 }  // namespace nimbus

@@ -16,6 +16,9 @@ namespace nimbus {
 constexpr uint32_t k_profile_lut_width = 128;  // heights
 constexpr uint32_t k_profile_lut_height = 64;  // weather types
 
+// The LUT image: k_profile_lut_width x k_profile_lut_height RGBA8.
+ImageDesc profile_lut_desc();
+
 // The table at every texel centre, row-major from (height 0, type 0).
 std::vector<uint8_t> bake_profile_lut(const ProfileTable& table);
 
