@@ -44,7 +44,8 @@ TEST(FrameLimits, SmallFrameFits) {
   FrameNeeds needs = frame_needs(render_graph(320, 180), true);
   EXPECT_EQ(frame_limit_violation(needs, roomy()), std::nullopt);
   EXPECT_GT(needs.device_bytes, 0u);
-  EXPECT_EQ(needs.host_bytes, VkDeviceSize(320) * 180 * 4);
+  // The readback, and the profile LUT's staging buffer (128 x 64 RGBA8).
+  EXPECT_EQ(needs.host_bytes, VkDeviceSize(320) * 180 * 4 + 128 * 64 * 4);
   EXPECT_FALSE(needs.dispatches.empty());
 }
 
@@ -62,7 +63,7 @@ TEST(FrameLimits, MemoryGrowsWithThePixels) {
 TEST(FrameLimits, TheLargestFrameNeedsMoreThanAHeapOfTwoGiB) {
   FrameNeeds needs = frame_needs(render_graph(16384, 16384, true), true);
   // 2^28 pixels: the readback alone is 8 bytes a pixel, 2 GiB.
-  EXPECT_EQ(needs.host_bytes, 2 * GiB);
+  EXPECT_EQ(needs.host_bytes, 2 * GiB + 128 * 64 * 4);  // and the profile LUT's staging
   EXPECT_GT(needs.device_bytes, 8 * GiB);
   DeviceLimits cpu = roomy();
   cpu.device_heap = cpu.host_heap = 2 * GiB;

@@ -92,8 +92,8 @@ TEST(PassTimer, SecondProfileOfARendererTimesNoBake) {
   EXPECT_FALSE(has(second, "multiscatter lut"));
   EXPECT_TRUE(has(second, "cloud trace (quarter)"));
   EXPECT_TRUE(has(second, "sky view lut"));  // per frame: it follows the sun and the camera
-  // 3 bakes, 7 + 5 mip levels, 1 weather map, 2 atmosphere LUTs
-  EXPECT_EQ(first.size(), second.size() + 18);
+  // 3 bakes, 7 + 5 mip levels, 1 weather map, 2 atmosphere LUTs, the profile LUT's upload
+  EXPECT_EQ(first.size(), second.size() + 19);
 }
 
 int run(const std::string& args, std::string* output = nullptr) {
