@@ -24,5 +24,5 @@ void main() {
       clamp(perlin_fbm(vec3(uv * float(cells), 1.5), cells, 2, p.seed + 9u) - 0.5 + p.bias.y, 0.0, 1.0);
   float type = clamp(perlin_fbm(vec3(uv * float(max(cells / 2, 1)), 2.5), max(cells / 2, 1), 2,
                                 p.seed + 13u) + p.bias.z, 0.0, 1.0);
-  imageStore(weather, ivec2(texel), vec4(coverage, precipitation, type, 1.0));
+  imageStore(weather, ivec2(texel) + ivec2(0, p.row), vec4(coverage, precipitation, type, 1.0));
 }

@@ -93,6 +93,9 @@ nimbus_test(sequence_test GPU RUNS_BINARY LAYERS io SOURCES sequence_test.cpp)
 nimbus_test(light_volume_test GPU LAYERS renderer SOURCES light_volume_test.cpp)
 nimbus_test(atmosphere_test GPU LAYERS renderer SOURCES atmosphere_test.cpp)
 nimbus_test(cloud_shadow_test GPU LAYERS renderer SOURCES cloud_shadow_test.cpp)
+nimbus_test(weather_states_test LAYERS io SOURCES weather_states_test.cpp)
+nimbus_test(weather_transition_test GPU RUNS_BINARY LAYERS renderer SOURCES weather_transition_test.cpp)
+target_link_libraries(weather_transition_test PRIVATE nimbus_shaders)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.

@@ -132,7 +132,8 @@ int run_reference(const ReferenceOptions& options);
 // A scene file, or the name of a shipped scene (empty: the default), then `--set` overrides;
 // the files the scene names are checked too (check_scene_files).
 Scene resolve_scene(const std::string& name, const std::vector<std::string>& overrides = {});
-// Throws InputError when a file the scene names (its weather image) is missing or unreadable.
+// Throws InputError when a file the scene names (its weather image, its weather states' images)
+// is missing or unreadable, or the states' images differ in size.
 void check_scene_files(const Scene& scene);
 // Renderer::check_limits, its refusal an InputError starting with `what` (the flags that asked
 // for the size, "--width 16384 --height 16384").

@@ -12,6 +12,7 @@
 #include "renderer/frame_limits.h"
 #include "renderer/frame_params.h"
 #include "renderer/renderer.h"
+#include "renderer/weather_over_time.h"
 #include "vk/context.h"
 
 namespace nimbus {
@@ -40,6 +41,11 @@ void check_scene_files(const Scene& scene) {
     } catch (const IoError& e) {
       throw InputError(e.what());
     }
+  }
+  try {
+    load_weather_state_images(scene);  // every state's image, and that they share one size
+  } catch (const IoError& e) {
+    throw InputError(e.what());
   }
 }
 

@@ -203,6 +203,22 @@ void check_consistency(const Scene& s, const std::string& origin) {
                      ")");
   // Octave i's light fades as exp(-a^i tau) and counts b^i: a deeper reach than its weight would
   // brighten the interior beyond what the light entering it carries (Wrenninge 2013).
+  // Times in order, and each transition ends before the next begins (the first state holds from
+  // the start), so a frame blends at most two states.
+  for (size_t i = 1; i < s.weather_states.size(); ++i) {
+    const float gap = s.weather_states[i].at_s - s.weather_states[i - 1].at_s;
+    if (!(gap > 0))
+      throw SceneError(origin + ": weather_states[" + std::to_string(i) + "].at_s (" +
+                       format_number(s.weather_states[i].at_s) + ") must be after weather_states[" +
+                       std::to_string(i - 1) + "].at_s (" +
+                       format_number(s.weather_states[i - 1].at_s) + ")");
+    if (i >= 2 && !(gap >= s.weather.transition_s))
+      throw SceneError(
+          origin + ": weather_states[" + std::to_string(i) + "].at_s (" +
+          format_number(s.weather_states[i].at_s) + ") must be at least weather.transition_s (" +
+          format_number(s.weather.transition_s) + ") after weather_states[" +
+          std::to_string(i - 1) + "].at_s (" + format_number(s.weather_states[i - 1].at_s) + ")");
+  }
   if (s.light.octave_extinction > s.light.octave_contribution)
     throw SceneError(origin + ": light.octave_extinction (" +
                      format_number(s.light.octave_extinction) +
@@ -268,6 +284,68 @@ class DuplicateKeyCheck {
   std::string last_key_;
 };
 
+// The fields a weather state may give: the weather.* keys that shape one map (the map's tile
+// size and the transition's length are the scene's, one for all states), and its time.
+constexpr const char* k_state_fields[] = {
+    "cells", "seed", "coverage_bias", "precipitation_bias", "type_bias", "image"};
+// At most this many states: each is a map of its own on the GPU (1 MiB at 512 x 512).
+constexpr size_t k_max_weather_states = 8;
+
+std::string state_fields_list() {
+  std::string out = "at_s";
+  for (const char* f : k_state_fields) out += std::string(", ") + f;
+  return out;
+}
+
+// "weather_states": [{"at_s": 0, "seed": 3}, {"at_s": 600, "image": "front.png"}]. Each state
+// starts from `base` (the scene's weather.* keys, without its image) and checks every field as
+// the weather.* key of that name, so ranges and messages are the table's.
+std::vector<WeatherState> parse_weather_states(const nlohmann::json& list,
+                                               const std::string& origin, const Scene& base) {
+  if (!list.is_array())
+    throw SceneError(origin + ": key 'weather_states' must be an array of objects, not " +
+                     std::string(list.type_name()));
+  if (list.empty() || list.size() > k_max_weather_states)
+    throw SceneError(origin + ": weather_states lists " + std::to_string(list.size()) +
+                     " states; it takes 1 to " + std::to_string(k_max_weather_states));
+  std::vector<WeatherState> states;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string where = origin + ": weather_states[" + std::to_string(i) + "]";
+    const nlohmann::json& item = list[i];
+    if (!item.is_object())
+      throw SceneError(where + " must be an object such as {\"at_s\": 0, \"seed\": 3}, not " +
+                       std::string(item.type_name()));
+    Scene scratch = base;
+    scratch.weather.image.clear();
+    WeatherState state;
+    bool has_time = false, generated = false;
+    for (const auto& [name, value] : item.items()) {
+      if (name == "at_s") {
+        if (!value.is_number() || !(value.get<double>() >= 0 && value.get<double>() <= 1e6))
+          throw SceneError(where + ": 'at_s' must be a number of seconds in [0, 1e+06], not " +
+                           printable(value.dump()));
+        state.at_s = value.get<float>();
+        has_time = true;
+        continue;
+      }
+      const bool known = std::find(std::begin(k_state_fields), std::end(k_state_fields), name) !=
+                         std::end(k_state_fields);
+      if (!known)
+        throw SceneError(where + ": unknown field '" + printable(name) + "' (a state takes " +
+                         state_fields_list() + ")");
+      generated = generated || name != "image";
+      set_key(*find_binding("weather." + name), value, where, scratch);
+    }
+    if (!has_time) throw SceneError(where + ": 'at_s' (when the state begins) is missing");
+    if (generated && !scratch.weather.image.empty())
+      throw SceneError(where +
+                       ": gives an image and generated fields; a state is one or the other");
+    state.weather = scratch.weather;
+    states.push_back(std::move(state));
+  }
+  return states;
+}
+
 // The shortest decimal that reads back as `v`, as a double: 0.99f is saved as 0.99, not as
 // 0.9900000095367432, which lies above the key's range end of 0.99 and would not load again.
 double shortest_decimal(float v) {
@@ -327,8 +405,16 @@ Scene parse_scene(std::string_view json_text, const std::string& origin) {
   }
   if (!doc.is_object()) throw SceneError(origin + ": a scene must be a JSON object");
   Scene scene = scene_defaults();
+  // The one key that is a list: read after the rest, as its states start from the weather.* keys.
+  nlohmann::json states;
+  const bool has_states = doc.contains("weather_states");
+  if (has_states) {
+    states = doc["weather_states"];
+    doc.erase("weather_states");
+  }
   std::set<std::string> seen;
   apply(doc, "", origin, scene, seen);
+  if (has_states) scene.weather_states = parse_weather_states(states, origin, scene);
   check_consistency(scene, origin);
   return scene;
 }
@@ -423,6 +509,21 @@ std::string scene_to_json(const Scene& scene) {
     }
     if (auto* f = std::get_if<SwitchField>(&b.field)) (*node)[leaf] = (*f)(copy);
     if (auto* f = std::get_if<TextField>(&b.field)) (*node)[leaf] = (*f)(copy);
+  }
+  for (const WeatherState& state : scene.weather_states) {
+    nlohmann::ordered_json item;
+    item["at_s"] = shortest_decimal(state.at_s);
+    const Scene::Weather& w = state.weather;
+    if (!w.image.empty()) {
+      item["image"] = w.image;
+    } else {
+      item["cells"] = static_cast<long long>(w.cells);
+      item["seed"] = static_cast<long long>(w.seed);
+      item["coverage_bias"] = shortest_decimal(w.coverage_bias);
+      item["precipitation_bias"] = shortest_decimal(w.precipitation_bias);
+      item["type_bias"] = shortest_decimal(w.type_bias);
+    }
+    doc["weather_states"].push_back(item);
   }
   return doc.dump(2) + "\n";
 }

@@ -35,10 +35,23 @@ class SceneError : public std::runtime_error {
   } group{};
 #define NIMBUS_SCENE_TOP(group, title) NIMBUS_SCENE_KEYS_##group(NIMBUS_SCENE_MEMBER)
 
+struct WeatherState;  // below: it holds a Scene::Weather
+
 struct Scene {
   std::string description;
   std::filesystem::path folder;  // where the scene file is: relative paths resolve from here
   NIMBUS_SCENE_GROUPS(NIMBUS_SCENE_STRUCT, NIMBUS_SCENE_TOP)
+  // The scene file's "weather_states" (io/weather_states.h): empty, the weather.* keys alone.
+  std::vector<WeatherState> weather_states;
+};
+
+// One entry of a scene's "weather_states": the weather map it begins to blend in at `at_s` (in
+// full weather.transition_s later; the first state holds from the start). `weather` is the scene's
+// weather.* keys with the state's own fields over them; an `image` in it is the map, else the other
+// fields generate one.
+struct WeatherState {
+  float at_s = 0;
+  Scene::Weather weather;
 };
 
 #undef NIMBUS_SCENE_TOP

@@ -5,13 +5,12 @@
 #include "passes/texture_transfer_pass.h"
 #include "passes/weather_pass.h"
 #include "renderer/frame_params.h"
+#include "renderer/weather_over_time.h"
 
 namespace nimbus {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr uint32_t k_weather_size = 512;  // texels a side of a generated weather map
-
 const std::vector<ImageDesc>& noise_descs() {
   static const std::vector<ImageDesc> descs = {base_noise_desc(), detail_noise_desc(),
                                                noise_2d_desc()};
@@ -49,9 +48,12 @@ CloudTextureHandles add_noise_textures(RenderGraph& graph, const NoiseFiles& fil
 
 CloudTextureHandles add_cloud_textures(RenderGraph& graph, const Scene& scene,
                                        const NoiseFiles& files, HostBuffers& buffers,
-                                       const Rgba8Image* painted) {
+                                       const Rgba8Image* painted,
+                                       std::shared_ptr<const Scene> live) {
   CloudTextureHandles t = add_noise_textures(graph, files, buffers);
-  if (scene.weather.image.empty() && !painted) {
+  if (!scene.weather_states.empty() && !painted) {
+    t.weather = add_weather_over_time(graph, scene, buffers, std::move(live));
+  } else if (scene.weather.image.empty() && !painted) {
     t.weather = add_weather_pass(graph, make_weather_params(scene, k_weather_size));
   } else {
     Rgba8Image loaded = painted ? *painted : load_weather_image(scene.folder / scene.weather.image);

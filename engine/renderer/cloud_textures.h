@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "io/scene.h"
@@ -30,10 +31,12 @@ CloudTextureHandles add_noise_textures(RenderGraph& graph, const NoiseFiles& fil
                                        HostBuffers& buffers);
 
 // The noise volumes and the weather map: `painted` when given (the demo's weather-map painter),
-// else the scene's weather image or the generated map. Throws IoError when the scene's weather
-// image cannot be read.
+// else the blend of the scene's weather_states at each frame's time (taken from `live` when set;
+// renderer/weather_over_time.h), else the scene's weather image or the generated map. Throws
+// IoError when a weather image of the scene cannot be read.
 CloudTextureHandles add_cloud_textures(RenderGraph& graph, const Scene& scene,
                                        const NoiseFiles& files, HostBuffers& buffers,
-                                       const Rgba8Image* painted = nullptr);
+                                       const Rgba8Image* painted = nullptr,
+                                       std::shared_ptr<const Scene> live = nullptr);
 
 }  // namespace nimbus

@@ -6,8 +6,8 @@
 #include "nimbus_shaders.h"
 #include "passes/readback_pass.h"
 #include "passes/texture_transfer_pass.h"
-#include "renderer/graph_memory.h"
 #include "renderer/frame_limits.h"
+#include "renderer/graph_memory.h"
 #include "vk/context.h"
 
 namespace nimbus {
@@ -35,8 +35,9 @@ AssembledFrame Renderer::assemble(const FrameSettings& settings) {
 
 AssembledFrame Renderer::assemble(const FrameSettings& settings, HostBuffers buffers) {
   AssembledFrame a{{}, {}, std::move(buffers)};
-  CloudTextureHandles textures = add_cloud_textures(a.graph, settings.scene, noise_files_,
-                                                    a.buffers, settings.painted_weather.get());
+  CloudTextureHandles textures =
+      add_cloud_textures(a.graph, settings.scene, noise_files_, a.buffers,
+                         settings.painted_weather.get(), settings.live);
   a.frame = build_frame_graph(a.graph, settings, textures);
   return a;
 }

@@ -22,14 +22,18 @@ void prune(nlohmann::ordered_json& doc, const nlohmann::ordered_json& defaults) 
 std::string scene_changes_json(const Scene& scene,
                                const std::filesystem::path& destination_folder) {
   Scene copy = scene;
-  std::filesystem::path image = copy.weather.image;
-  if (!image.empty() && image.is_relative()) {
+  // A relative image path (the weather image, each weather state's) is rebased on the new folder.
+  auto rebase = [&](std::string& path) {
+    std::filesystem::path image = path;
+    if (image.empty() || !image.is_relative()) return;
     std::error_code ec;
     const std::filesystem::path from = std::filesystem::absolute(scene.folder / image, ec);
     const std::filesystem::path to = std::filesystem::absolute(destination_folder, ec);
     std::filesystem::path rebased = from.lexically_normal().lexically_relative(to);
-    copy.weather.image = (rebased.empty() ? from : rebased).generic_string();
-  }
+    path = (rebased.empty() ? from : rebased).generic_string();
+  };
+  rebase(copy.weather.image);
+  for (WeatherState& state : copy.weather_states) rebase(state.weather.image);
   auto doc = nlohmann::ordered_json::parse(scene_to_json(copy));
   prune(doc, nlohmann::ordered_json::parse(scene_to_json(scene_defaults())));
   return doc.dump(2) + "\n";

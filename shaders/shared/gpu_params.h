@@ -134,9 +134,23 @@ struct WeatherParams {
   uint size;
   uint seed;
   float cells;  // noise cells across the map, [1, 64]
-  float pad;
+  uint row;     // first row written: 0 for the map, a state's band in the weather-state atlas
 };
 NIMBUS_SIZE(WeatherParams, 32)
+
+// weather_blend.comp: the weather map between two states of the weather-state atlas (state i in
+// rows [i * size, (i + 1) * size)).
+struct WeatherBlendParams {
+  uint size;       // texels a side of each state's map and of the blended map
+  uint from_row;   // first atlas row of the state being replaced
+  uint to_row;     // first atlas row of the state arriving
+  float progress;  // of the transition, [0, 1]: 0 is the first state exactly, 1 the second
+  uint seed;       // of the growing edge's noise
+  float cells;     // noise cells across the map, [1, 64]
+  float pad0;
+  float pad1;
+};
+NIMBUS_SIZE(WeatherBlendParams, 32)
 
 // ---- frame parameters (uniform buffer, std140) ---------------------------------------------
 // Everything the sky, cloud, reprojection and god-ray passes read, in named blocks. Units:

@@ -71,7 +71,8 @@
   X(weather, coverage_bias, Number, "coverage bias", "", -1, 1, 0, "added to the generated coverage") \
   X(weather, precipitation_bias, Number, "precipitation bias", "", -1, 1, 0, "added to the generated precipitation") \
   X(weather, type_bias, Number, "type bias", "", -1, 1, 0.3, "added to the generated type (0 stratus, 0.5 stratocumulus, 1 cumulus)") \
-  X(weather, image, Text, "image", "path", 0, 0, "", "PNG or EXR weather map (R coverage, G precipitation, B type) instead of the generated one; relative to the scene file")
+  X(weather, image, Text, "image", "path", 0, 0, "", "PNG or EXR weather map (R coverage, G precipitation, B type) instead of the generated one; relative to the scene file") \
+  X(weather, transition_s, Number, "transition", "s", 1, 100000, 300, "how long each state of the scene's weather_states takes to replace the one before (cloud cells grow from their cores; docs/scenes.md)")
 
 #define NIMBUS_SCENE_KEYS_light(X) \
   X(light, eccentricity, Number, "eccentricity", "", 0, 0.99, 0.6, "Henyey-Greenstein g of the main lobe") \

@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
 #define NIMBUS_DICT_TOP(group, title) NIMBUS_SCENE_KEYS_##group(NIMBUS_DICT_KEY)
   NIMBUS_SCENE_GROUPS(NIMBUS_DICT_GROUP, NIMBUS_DICT_TOP)
   entry(out, "description", true);
+  entry(out, "weather_states", true);  // the one list: objects of weather.* fields and at_s
+  entry(out, "at_s", true);
   for (const char* token : {"{", "}", "[", "]", ":", ",", "true", "false", "null", "-0", "1e309",
                             "1e-400", "0.5", "\\\\u0000", "\\\\n"})
     entry(out, token, false);
