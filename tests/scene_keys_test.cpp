@@ -62,6 +62,7 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
        [](Scene& s) -> Field { return &s.weather.precipitation_bias; }},
       {"weather.type_bias", [](Scene& s) -> Field { return &s.weather.type_bias; }},
       {"weather.image", [](Scene& s) -> Field { return &s.weather.image; }},
+      {"weather.transition_s", [](Scene& s) -> Field { return &s.weather.transition_s; }},
       {"sky.model", [](Scene& s) -> Field { return &s.sky.model; }},
       {"light.eccentricity", [](Scene& s) -> Field { return &s.light.eccentricity; }},
       {"light.silver_intensity", [](Scene& s) -> Field { return &s.light.silver_intensity; }},

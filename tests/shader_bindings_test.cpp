@@ -16,6 +16,7 @@
 #include "renderer/frame_graph.h"
 #include "renderer/reference.h"
 #include "renderer/renderer.h"
+#include "renderer/weather_over_time.h"
 
 namespace nimbus {
 namespace {
@@ -164,6 +165,17 @@ TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
       if (!pass.shader.empty()) ++with_shader, used.insert(pass.shader);
     EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
     EXPECT_GE(graph.find_pass("reference"), 0);
+  }
+  // A scene with weather states: the state atlas and the per-frame blend.
+  {
+    RenderGraph graph;
+    HostBuffers buffers = HostBuffers::planning_only();
+    add_weather_over_time(graph, embedded_scene("front"), buffers, nullptr);
+    size_t with_shader = 0;
+    for (const PassDecl& pass : graph.passes())
+      if (!pass.shader.empty()) ++with_shader, used.insert(pass.shader);
+    EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
+    EXPECT_GE(graph.find_pass("weather blend"), 0);
   }
   // Together the graphs use every shader Nimbus ships, so every shader was checked.
   std::set<std::string> all;

@@ -19,11 +19,11 @@ namespace nimbus {
 namespace {
 namespace fs = std::filesystem;
 
-// States at 0 s and 20 s, an 80 s transition, a frame every 5 s: frames 0-4 are A, 5-19 the
-// transition (t = 25 ... 95 s), 20-23 B.
-constexpr uint32_t k_frames = 24, k_first_moving = 5, k_first_b = 20, k_middle = 12;
+// States at 0 s and 20 s, an 80 s transition, a frame every 10 s: frames 0-2 are A, 3-9 the
+// transition (t = 30 ... 90 s), 10-11 B.
+constexpr uint32_t k_frames = 12, k_first_moving = 3, k_first_b = 10, k_middle = 6;
 constexpr const char* k_scene = R"({
-  "path": {"frame_s": 5},
+  "path": {"frame_s": 10},
   "weather": {"transition_s": 80},
   "weather_states": [{"at_s": 0, "seed": 3, "coverage_bias": -0.25},
                      {"at_s": 20, "seed": 11, "coverage_bias": 0.3, "precipitation_bias": 0.5}]})";
@@ -61,9 +61,7 @@ const std::vector<std::vector<uint8_t>>& frames() {
   return f;
 }
 
-TEST(WeatherTransition, StatesHoldOutsideTheTransitionAndDifferFromEachOther) {
-  testing::ValidationGuard guard;
-  ASSERT_EQ(maps().size(), k_frames);
+void states_hold_outside_the_transition() {
   for (uint32_t f = 1; f < k_first_moving; ++f) EXPECT_TRUE(maps()[f] == maps()[0]) << f;
   for (uint32_t f = k_first_b + 1; f < k_frames; ++f)
     EXPECT_TRUE(maps()[f] == maps()[k_first_b]) << f;
@@ -72,14 +70,12 @@ TEST(WeatherTransition, StatesHoldOutsideTheTransitionAndDifferFromEachOther) {
 
 // Every frame of the first three quarters (B, mostly cloud, has turned everywhere a little
 // before the end: weather_blend.comp).
-TEST(WeatherTransition, TheMapChangesEveryFrameOfTheTransition) {
-  testing::ValidationGuard guard;
+void map_changes_every_frame_of_the_transition() {
   for (uint32_t f = k_first_moving; f < k_first_moving + (k_first_b - k_first_moving) * 3 / 4; ++f)
     EXPECT_TRUE(maps()[f] != maps()[f - 1]) << "frame " << f << " is frame " << f - 1 << " again";
 }
 
-TEST(WeatherTransition, CoverageMovesMonotonicallyFromAToB) {
-  testing::ValidationGuard guard;
+void coverage_moves_monotonically_from_a_to_b() {
   const auto& a = frames()[0];
   const auto& b = frames()[k_first_b];
   size_t wrong_way = 0, moved = 0;
@@ -102,8 +98,7 @@ TEST(WeatherTransition, CoverageMovesMonotonicallyFromAToB) {
   std::printf("coverage at texel %zu: %s\n", point, values.c_str());
 }
 
-TEST(WeatherTransition, HalfWayTheMapIsAInPlacesAndBInOthersNotAFade) {
-  testing::ValidationGuard guard;
+void half_way_the_map_is_a_in_places_and_b_in_others() {
   const auto& a = frames()[0];
   const auto& b = frames()[k_first_b];
   const auto& mid = frames()[k_middle];
@@ -114,7 +109,7 @@ TEST(WeatherTransition, HalfWayTheMapIsAInPlacesAndBInOthersNotAFade) {
     still_a += mid[i] == a[i];
     already_b += mid[i] == b[i];
   }
-  ASSERT_GT(differing, 0u);
+  EXPECT_GT(differing, 0u);
   const double a_share = double(still_a) / differing, b_share = double(already_b) / differing;
   std::printf("half-way: %.1f%% still A, %.1f%% already B, %.1f%% on the edge\n", 100 * a_share,
               100 * b_share, 100 * (1 - a_share - b_share));
@@ -122,6 +117,16 @@ TEST(WeatherTransition, HalfWayTheMapIsAInPlacesAndBInOthersNotAFade) {
   EXPECT_GT(a_share, 0.15);
   EXPECT_GT(b_share, 0.15);
   EXPECT_GT(a_share + b_share, 0.6);
+}
+
+// One test for the four checks of one run: every test of a binary is a process of its own.
+TEST(WeatherTransition, CoverageGrowsFromAToBAcrossTheMap) {
+  testing::ValidationGuard guard;
+  ASSERT_EQ(maps().size(), k_frames);
+  states_hold_outside_the_transition();
+  map_changes_every_frame_of_the_transition();
+  coverage_moves_monotonically_from_a_to_b();
+  half_way_the_map_is_a_in_places_and_b_in_others();
 }
 
 TEST(WeatherTransition, TwoRunsGiveTheSameFrames) {

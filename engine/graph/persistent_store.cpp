@@ -58,6 +58,10 @@ const Image* PersistentStore::image(const std::string& name) const {
   return it == entries_.end() ? nullptr : it->second.image.get();
 }
 
+void PersistentStore::release(const std::string& name) {
+  entries_.erase(name);
+}
+
 uint32_t PersistentStore::productions(const std::string& name) const {
   auto it = entries_.find(name);
   return it == entries_.end() ? 0 : it->second.productions;

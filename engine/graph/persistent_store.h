@@ -51,6 +51,9 @@ class PersistentStore {
   // The image `name` is now, or null (GpuGraph::record checks that it still has this one).
   const Image* image(const std::string& name) const;
 
+  // Forgets `name` and frees its image once no graph holds it (an image only some scenes have).
+  void release(const std::string& name);
+
   // How often the producers of `name` ran: tests check that nothing was made twice.
   uint32_t productions(const std::string& name) const;
 

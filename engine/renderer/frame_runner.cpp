@@ -36,6 +36,9 @@ void FrameRunner::build(RenderGraph graph, HostBuffers buffers, const RunnerOpti
   buffers_->bind(*gpu);
   if (bind) bind(*gpu);
   gpu->build({.aliasing = options.aliasing});
+  // Only scenes with weather_states have the state atlas: a graph without it frees it, so going
+  // back to another scene leaves device memory as it was.
+  if (gpu->graph().find_resource("weather states") < 0) store_.release("weather states");
   if (options.timing) {
     std::vector<std::string> names;
     for (const PassDecl& p : gpu->graph().passes()) names.push_back(p.name);
