@@ -98,6 +98,9 @@ nimbus_test(cloud_shadow_test GPU LAYERS renderer SOURCES cloud_shadow_test.cpp)
 nimbus_test(lightning_render_test GPU LAYERS renderer SOURCES lightning_render_test.cpp)
 nimbus_test(cloud_genera_test GPU LAYERS renderer SOURCES cloud_genera_test.cpp)
 nimbus_test(profile_cli_test GPU RUNS_BINARY LAYERS io SOURCES profile_cli_test.cpp)
+nimbus_test(weather_states_test LAYERS io SOURCES weather_states_test.cpp)
+nimbus_test(weather_transition_test GPU RUNS_BINARY LAYERS renderer SOURCES weather_transition_test.cpp)
+target_link_libraries(weather_transition_test PRIVATE nimbus_shaders)
 
 # ---- layering: what the build enforces, checked ----------------------------------------------
 # A file of the vk layer cannot include the renderer: vk's include tree has no renderer folder.
