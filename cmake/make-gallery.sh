@@ -56,3 +56,11 @@ convert "$noise/pan_08.png" "$noise/pan_24.png" "$noise/pan_40.png" "$noise/pan_
 convert -delay 3 -loop 0 "$noise"/storm_*.png -layers Optimize "$out/storm.gif"
 "$nimbus" render --noise "$noise" --scene scenes/storm.json --set time_s=3.55 --width 1280 \
   --height 720 --frames 1 --no-temporal --out "$out/storm-flash.png"
+
+# Weather over time: a front passing in the front scene's 48 frames (10 s each), as a GIF, and
+# one 1280x720 still half-way through the transition.
+"$nimbus" render --noise "$noise" --scene scenes/front.json --width 480 --height 270 --frames 48 \
+  --out "$noise/front_%04d.png"
+convert -delay 12 -loop 0 "$noise"/front_00*.png -colors 128 -layers Optimize "$out/front.gif"
+"$nimbus" render --noise "$noise" --scene scenes/front.json --width 1280 --height 720 --frames 25 \
+  --out "$out/front-mid.png"
