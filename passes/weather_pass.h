@@ -8,6 +8,18 @@
 
 namespace nimbus {
 
+// The pass `name` that generates one weather map from tiling noise into `target` (rows
+// params.row to params.row + params.size: a map of its own, or one state's band of the weather
+// states' atlas).
+inline void add_weather_generate_pass(RenderGraph& graph, const std::string& name,
+                                      ImageHandle target, const gpu::WeatherParams& params) {
+  graph.add_pass(name).shader("weather").push<gpu::WeatherParams>().storage_write(target).execute(
+      [=](PassContext& ctx) {
+        ctx.dispatch(params, PassContext::groups(params.size, NIMBUS_TILE),
+                     PassContext::groups(params.size, NIMBUS_TILE));
+      });
+}
+
 // Generates the weather map (persistent "weather map", params.size square, keyed by `params`)
 // from tiling noise; returns it.
 inline ImageHandle add_weather_pass(RenderGraph& graph, const gpu::WeatherParams& params) {
@@ -16,14 +28,7 @@ inline ImageHandle add_weather_pass(RenderGraph& graph, const gpu::WeatherParams
       "weather map",
       {.width = params.size, .height = params.size, .format = VK_FORMAT_R8G8B8A8_UNORM},
       params_key("weather map", params));
-  graph.add_pass("weather map")
-      .shader("weather")
-      .push<gpu::WeatherParams>()
-      .storage_write(weather)
-      .execute([=](PassContext& ctx) {
-        ctx.dispatch(params, PassContext::groups(params.size, NIMBUS_TILE),
-                     PassContext::groups(params.size, NIMBUS_TILE));
-      });
+  add_weather_generate_pass(graph, "weather map", weather, params);
   return weather;
 }
 

@@ -9,6 +9,7 @@
 #include "graph/gpu_graph.h"
 #include "passes/passes.h"
 #include "passes/texture_transfer_pass.h"
+#include "passes/weather_pass.h"
 
 namespace nimbus {
 
@@ -24,14 +25,7 @@ inline ImageHandle create_weather_state_atlas(RenderGraph& graph, uint32_t size,
 // Generates state `index` into its band (params.row is its first row).
 inline void add_weather_state_pass(RenderGraph& graph, ImageHandle atlas, uint32_t index,
                                    const gpu::WeatherParams& params) {
-  graph.add_pass("weather state " + std::to_string(index))
-      .shader("weather")
-      .push<gpu::WeatherParams>()
-      .storage_write(atlas)
-      .execute([=](PassContext& ctx) {
-        ctx.dispatch(params, PassContext::groups(params.size, NIMBUS_TILE),
-                     PassContext::groups(params.size, NIMBUS_TILE));
-      });
+  add_weather_generate_pass(graph, "weather state " + std::to_string(index), atlas, params);
 }
 
 // Copies state `index`'s image (RGBA8, size x size, in the HostWrite buffer `staging`) into its

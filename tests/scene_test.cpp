@@ -7,18 +7,10 @@
 #include <set>
 
 #include "io/scene.h"
+#include "scene_error.h"
 
 namespace nimbus {
 namespace {
-
-std::string error_of(const std::string& json) {
-  try {
-    parse_scene(json, "test.json");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(Scene, MissingKeysTakeTheDocumentedDefaults) {
   Scene s = parse_scene(R"({"sun": {"elevation_deg": 5}})", "test.json");

@@ -5,18 +5,10 @@
 
 #include "io/scene.h"
 #include "io/weather_states.h"
+#include "scene_error.h"
 
 namespace nimbus {
 namespace {
-
-std::string error_of(const std::string& json) {
-  try {
-    parse_scene(json, "test.json");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 constexpr const char* k_two_states = R"({
   "weather": {"seed": 5, "cells": 6, "transition_s": 100},

@@ -201,8 +201,6 @@ void check_consistency(const Scene& s, const std::string& origin) {
     throw SceneError(origin + ": march.max_steps (" + format_number(s.march.max_steps) +
                      ") must not be below march.min_steps (" + format_number(s.march.min_steps) +
                      ")");
-  // Octave i's light fades as exp(-a^i tau) and counts b^i: a deeper reach than its weight would
-  // brighten the interior beyond what the light entering it carries (Wrenninge 2013).
   // Times in order, and each transition ends before the next begins (the first state holds from
   // the start), so a frame blends at most two states.
   for (size_t i = 1; i < s.weather_states.size(); ++i) {
@@ -219,6 +217,8 @@ void check_consistency(const Scene& s, const std::string& origin) {
           format_number(s.weather.transition_s) + ") after weather_states[" +
           std::to_string(i - 1) + "].at_s (" + format_number(s.weather_states[i - 1].at_s) + ")");
   }
+  // Octave i's light fades as exp(-a^i tau) and counts b^i: a deeper reach than its weight would
+  // brighten the interior beyond what the light entering it carries (Wrenninge 2013).
   if (s.light.octave_extinction > s.light.octave_contribution)
     throw SceneError(origin + ": light.octave_extinction (" +
                      format_number(s.light.octave_extinction) +
@@ -487,6 +487,17 @@ Scene scene_at_frame(const Scene& scene, uint64_t frame) {
   return s;
 }
 
+// A key's value in `scene` as the scene file writes it (an integer without a fraction).
+nlohmann::ordered_json key_value(const KeyBinding& b, Scene& scene) {
+  if (auto* f = std::get_if<NumberField>(&b.field)) {
+    const float v = (*f)(scene);
+    if (b.key.type == SceneKeyType::Integer) return static_cast<long long>(v);
+    return shortest_decimal(v);
+  }
+  if (auto* f = std::get_if<SwitchField>(&b.field)) return (*f)(scene);
+  return (*std::get_if<TextField>(&b.field))(scene);
+}
+
 std::string scene_to_json(const Scene& scene) {
   nlohmann::ordered_json doc;
   if (!scene.description.empty()) doc["description"] = scene.description;
@@ -499,30 +510,18 @@ std::string scene_to_json(const Scene& scene) {
       node = &(*node)[key.substr(start, dot - start)];
       start = dot + 1;
     }
-    std::string leaf = key.substr(start);
-    if (auto* f = std::get_if<NumberField>(&b.field)) {
-      float v = (*f)(copy);
-      if (b.key.type == SceneKeyType::Integer)
-        (*node)[leaf] = static_cast<long long>(v);
-      else
-        (*node)[leaf] = shortest_decimal(v);
-    }
-    if (auto* f = std::get_if<SwitchField>(&b.field)) (*node)[leaf] = (*f)(copy);
-    if (auto* f = std::get_if<TextField>(&b.field)) (*node)[leaf] = (*f)(copy);
+    (*node)[key.substr(start)] = key_value(b, copy);
   }
+  // Each state's fields (k_state_fields), written through their weather.* keys' bindings: an
+  // image state gives its image, a generated one every other field.
   for (const WeatherState& state : scene.weather_states) {
     nlohmann::ordered_json item;
     item["at_s"] = shortest_decimal(state.at_s);
-    const Scene::Weather& w = state.weather;
-    if (!w.image.empty()) {
-      item["image"] = w.image;
-    } else {
-      item["cells"] = static_cast<long long>(w.cells);
-      item["seed"] = static_cast<long long>(w.seed);
-      item["coverage_bias"] = shortest_decimal(w.coverage_bias);
-      item["precipitation_bias"] = shortest_decimal(w.precipitation_bias);
-      item["type_bias"] = shortest_decimal(w.type_bias);
-    }
+    copy.weather = state.weather;
+    const bool image = !state.weather.image.empty();
+    for (const char* name : k_state_fields)
+      if ((std::string(name) == "image") == image)
+        item[name] = key_value(*find_binding(std::string("weather.") + name), copy);
     doc["weather_states"].push_back(item);
   }
   return doc.dump(2) + "\n";

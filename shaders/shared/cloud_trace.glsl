@@ -84,6 +84,24 @@ float light_depth(vec3 world, float h) {
 #endif
 }
 
+// Light a sample scatters toward the viewer per unit of the light reaching the cloud, through
+// optical depth `tau` toward the light at angle `cos_theta` (phase = cloud_phase there): single
+// scattering and the multiple-scattering octaves, all from the one tau, with the phase scaled to
+// integrate to 1 (f.phase_scale; octave 0's factor serves them all), plus the isotropic lobe
+// (light.multiple_scattering, 0 by default since the octaves; docs/quality.md measures what 2,
+// the older model, costs in shadowed bases). The sun's light and the flashes' alike.
+float scattered_energy(float tau, float cos_theta, float phase) {
+  float energy = octave_scattering(tau, cos_theta, phase, f.light.powder, f.keys.light_soft_beer,
+                                   f.light.eccentricity, f.light.silver_intensity,
+                                   f.light.silver_spread, f.keys.light_octaves,
+                                   f.keys.light_octave_extinction,
+                                   f.keys.light_octave_contribution,
+                                   f.keys.light_octave_eccentricity) *
+                 f.phase_scale;
+  energy += f.light.multiple_scattering * multiple_scattering(tau);
+  return energy;
+}
+
 // ---- lightning (renderer/lightning.h) ---------------------------------------------------------
 // Rockstar's storms (RDR2, SIGGRAPH 2019): the bolts are point lights whose light the march
 // in-scatters as it does the sun's. Only while a flash is lit (f.lightning.lit, a uniform
@@ -130,14 +148,7 @@ vec3 flash_light(vec3 world, vec3 dir, vec4 gates) {
     float cos_theta = dot(dir, to / max(d, 1.0));
     float phase = cloud_phase(cos_theta, f.light.eccentricity, f.light.silver_intensity,
                               f.light.silver_spread);
-    float energy = octave_scattering(tau, cos_theta, phase, f.light.powder, f.keys.light_soft_beer,
-                                     f.light.eccentricity, f.light.silver_intensity,
-                                     f.light.silver_spread, f.keys.light_octaves,
-                                     f.keys.light_octave_extinction,
-                                     f.keys.light_octave_contribution,
-                                     f.keys.light_octave_eccentricity) *
-                       f.phase_scale +
-                   f.light.multiple_scattering * multiple_scattering(tau);
+    float energy = scattered_energy(tau, cos_theta, phase);
     sum += bolt.w * gates[k] * window * window / (d2 + k_bolt_radius_m * k_bolt_radius_m) * energy;
   }
   return sum * f.lightning.color;
@@ -213,18 +224,7 @@ void main() {
       if (density > 0.0) {
         empty_run = 0;
         float sigma_t = sigma * density;
-        // Single scattering and the multiple-scattering octaves, all from the one tau_light, with
-        // the phase scaled to integrate to 1 (f.phase_scale; octave 0's factor serves them all).
-        float energy = octave_scattering(tau_light, cos_theta, phase, f.light.powder,
-                                         f.keys.light_soft_beer, f.light.eccentricity,
-                                         f.light.silver_intensity, f.light.silver_spread,
-                                         f.keys.light_octaves, f.keys.light_octave_extinction,
-                                         f.keys.light_octave_contribution,
-                                         f.keys.light_octave_eccentricity) *
-                       f.phase_scale;
-        // The isotropic multiple-scattering lobe (light.multiple_scattering, 0 by default since
-        // the octaves; docs/quality.md measures what 2, the older model, costs in shadowed bases).
-        energy += f.light.multiple_scattering * multiple_scattering(tau_light);
+        float energy = scattered_energy(tau_light, cos_theta, phase);
         // Bases get less in-scattered light than tops (Schneider 2017's height term).
         float vertical = pow(saturate(remap(s.h, 0.07, 0.24, 0.25, 1.0)), 0.8);
 #ifdef NIMBUS_FLAT_BASES
