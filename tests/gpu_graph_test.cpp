@@ -265,6 +265,59 @@ void run_copy_graph(TestRig& rig, bool strip_barrier) {
   rig.commands.submit_and_wait();
 }
 
+// One shader, two values of its specialisation constant: each graph's pass sees its own (the
+// pipeline cache keys pipelines by shader and constants), and a constant set twice is rejected.
+std::vector<float> run_specialised_fill(TestRig& rig, uint32_t offset) {
+  RenderGraph graph;
+  ImageHandle image = graph.create_image("filled", rgba32f());
+  BufferHandle readback = graph.import_buffer("readback", {VkDeviceSize(W) * H * 16});
+  graph.add_pass("fill + offset")
+      .shader("test_specialised_fill")
+      .specialise(0, offset)
+      .push<gpu::TestParams>()
+      .storage_write(image)
+      .execute([=](PassContext& ctx) {
+        ctx.dispatch(params(1.5f), PassContext::groups(W, NIMBUS_TILE),
+                     PassContext::groups(H, NIMBUS_TILE));
+      });
+  graph.add_pass("readback")
+      .transfer_src(image)
+      .transfer_dst(readback)
+      .execute([=](PassContext& ctx) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {W, H, 1};
+        vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(image).image(),
+                               access_info(Access::TransferSrc).layout,
+                               ctx.buffer(readback).buffer(), 1, &region);
+      });
+  graph.mark_output(readback, Access::HostRead);
+  Buffer buffer(rig.context, rig.allocator, VkDeviceSize(W) * H * 16,
+                VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostReadback, "readback");
+  GpuGraph gpu(rig.context, rig.allocator, rig.samplers, rig.pipelines, std::move(graph));
+  gpu.bind_import(readback, buffer);
+  gpu.build({});
+  gpu.record(rig.commands.begin(), 0);
+  rig.commands.submit_and_wait();
+  std::vector<float> out(size_t(W) * H * 4);
+  std::memcpy(out.data(), buffer.mapped(), out.size() * sizeof(float));
+  return out;
+}
+
+TEST(GpuGraph, SpecialisationConstantsReachTheShader) {
+  ValidationGuard guard;
+  TestRig rig;
+  for (uint32_t offset : {5u, 7u, 5u}) {
+    std::vector<float> out = run_specialised_fill(rig, offset);
+    for (size_t i = 0; i < out.size(); ++i)
+      ASSERT_EQ(out[i], 1.5f + float(offset)) << "offset " << offset << ", value " << i;
+  }
+  RenderGraph graph;
+  PassBuilder pass = graph.add_pass("twice");
+  pass.shader("test_specialised_fill").specialise(0, 1);
+  EXPECT_THROW(pass.specialise(0, 2), GraphError);
+}
+
 TEST(GpuGraph, SynchronizationValidationCatchesAMissingGraphBarrier) {
   TestRig rig;
   uint32_t before = rig.context.validation_message_count();

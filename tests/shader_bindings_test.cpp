@@ -276,6 +276,29 @@ TEST(ShaderBindings, APushConstantSizeMismatchIsNamed) {
             "32-byte push-constant block");
 }
 
+TEST(ShaderBindings, SpecialisationConstantsMustMatchTheShaders) {
+  TonemapInputs t;
+  t.graph.add_pass("tonemap")
+      .shader("tonemap")
+      .push<gpu::TonemapParams>()
+      .specialise(3, 1)
+      .sampled_read(t.hdr)
+      .storage_write(t.ldr);
+  EXPECT_EQ(check_error(t.graph, &shaders::reflection),
+            "pass 'tonemap': sets specialisation constant 3 but shader 'tonemap' has no "
+            "constant_id 3");
+}
+
+TEST(ShaderBindings, AnUnsetSpecialisationConstantIsNamed) {
+  RenderGraph graph;
+  ImageHandle image = graph.create_image(
+      "filled", {.width = 8, .height = 8, .format = VK_FORMAT_R32G32B32A32_SFLOAT});
+  graph.add_pass("fill").shader("test_specialised_fill").push_bytes(24).storage_write(image);
+  EXPECT_EQ(check_error(graph, &test_shaders::reflection),
+            "pass 'fill': does not set specialisation constant 0 of shader "
+            "'test_specialised_fill'");
+}
+
 TEST(ShaderBindings, AnUnknownShaderIsNamed) {
   TonemapInputs t;
   t.graph.add_pass("tonemap").shader("tone_map").sampled_read(t.hdr).storage_write(t.ldr);

@@ -34,6 +34,12 @@ int run_profile(const ProfileOptions& options) {
       " frames after " + std::to_string(options.warmup) + " warm-up";
   std::printf("%s, %s\n%s\n", result.device.c_str(), result.driver.c_str(), settings.c_str());
   std::printf("%s", pass_table(result).c_str());
+  const gpu::CloudCounters& c = result.counters;
+  std::printf(
+      "cloud pass work, last frame: %u rays, %u steps, %u density + %u cheap + %u light samples, "
+      "%u loop passes (%.0f%% of the subgroups' lanes busy)\n",
+      c.rays, c.steps, c.density_samples, c.cheap_samples, c.light_samples, c.passes,
+      c.subgroup_passes ? 100.0 * c.passes / c.subgroup_passes : 0.0);
   if (!options.csv.empty()) write_timing_csv(options.csv, result);
   if (!options.trace.empty()) write_chrome_trace(options.trace, result, settings);
   return exit_status(context);

@@ -196,7 +196,7 @@ void GpuGraph::build(CompileOptions options) {
     const PassDecl& pass = graph_.passes()[p];
     if (!pass.shader.empty())
       pipelines_of_pass_[p] =
-          &pipelines_.get(pass.shader, {pass.descriptor_layout(), pass.push_bytes});
+          &pipelines_.get(pass.shader, {pass.descriptor_layout(), pass.push_bytes}, pass.constants);
   }
   built_ = true;
 }

@@ -85,6 +85,18 @@ PassBuilder& PassBuilder::push_bytes(uint32_t bytes) {
   return *this;
 }
 
+PassBuilder& PassBuilder::specialise(uint32_t id, uint32_t value) {
+  PassDecl& pass = graph_.passes_[pass_];
+  for (const SpecialisationConstant& c : pass.constants)
+    if (c.id == id)
+      throw GraphError("pass '" + pass.name + "' sets specialisation constant " +
+                       std::to_string(id) + " twice");
+  auto at = std::find_if(pass.constants.begin(), pass.constants.end(),
+                         [&](const SpecialisationConstant& c) { return c.id > id; });
+  pass.constants.insert(at, {id, value});
+  return *this;
+}
+
 PassBuilder& PassBuilder::push_type(const std::type_info& type) {
   graph_.passes_[pass_].push_type = &type;
   return *this;

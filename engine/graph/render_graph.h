@@ -33,6 +33,7 @@
 #include "vk/descriptor_type.h"
 #include "vk/image_desc.h"
 #include "vk/resources.h"
+#include "vk/specialisation.h"
 
 namespace nimbus {
 
@@ -115,7 +116,8 @@ struct PassDecl {
   std::string shader;       // compute shader by name; empty for passes recording their own
   uint32_t push_bytes = 0;  // sizeof the push-constant struct, 0 for none
   const std::type_info* push_type = nullptr;  // that struct, when declared with push<T>()
-  uint32_t binding_count = 0;  // descriptors declared: bindings 0 .. binding_count - 1
+  uint32_t binding_count = 0;         // descriptors declared: bindings 0 .. binding_count - 1
+  SpecialisationConstants constants;  // the shader's specialisation constants, by rising id
 
   // The declarations the barriers are planned from: one per resource and history slot, in first
   // declaration order. Two storage declarations of one image at two mip levels merge into one
@@ -142,6 +144,9 @@ class PassBuilder {
   }
   // Only a size, for tests of shaders without a C++ struct.
   PassBuilder& push_bytes(uint32_t bytes);
+  // Sets the shader's specialisation constant `id` (vk/specialisation.h): a value fixed for the
+  // graph's lifetime, such as a scene switch, whose dead code the pipeline then leaves out.
+  PassBuilder& specialise(uint32_t id, uint32_t value);
 
   // Storage images see level 0, or the one level given.
   PassBuilder& storage_read(ImageHandle image, std::optional<Mip> mip = std::nullopt);

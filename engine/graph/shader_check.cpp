@@ -1,5 +1,7 @@
 #include "graph/shader_check.h"
 
+#include <algorithm>
+
 namespace nimbus {
 namespace {
 
@@ -49,6 +51,18 @@ void check_pass_shader(const RenderGraph& graph, const PassDecl& pass,
     throw GraphError(where + "push constants are declared as " + std::to_string(pass.push_bytes) +
                      " bytes but " + of_shader + " has a " +
                      std::to_string(shader.push_constant_bytes) + "-byte push-constant block");
+  // Every specialisation constant set, and set by the pass: a default left in by mistake would
+  // compile code the scene does not want (cloud_trace.glsl's defaults are never meant to be used).
+  std::vector<uint32_t> set_ids;
+  for (const SpecialisationConstant& c : pass.constants) set_ids.push_back(c.id);
+  for (uint32_t id : set_ids)
+    if (!std::binary_search(shader.specialisation_ids.begin(), shader.specialisation_ids.end(), id))
+      throw GraphError(where + "sets specialisation constant " + std::to_string(id) + " but " +
+                       of_shader + " has no constant_id " + std::to_string(id));
+  for (uint32_t id : shader.specialisation_ids)
+    if (!std::binary_search(set_ids.begin(), set_ids.end(), id))
+      throw GraphError(where + "does not set specialisation constant " + std::to_string(id) +
+                       " of " + of_shader);
 }
 
 size_t check_shaders(const RenderGraph& graph, const ReflectionLookup& reflection) {

@@ -127,6 +127,10 @@ ShaderInterface parse_reflection(std::string_view text) {
       for (const json& block : doc.at("push_constants"))
         out.push_constant_bytes = std::max(
             out.push_constant_bytes, struct_bytes(types, block.at("type").get<std::string>()));
+    if (doc.contains("specialization_constants"))
+      for (const json& c : doc.at("specialization_constants"))
+        out.specialisation_ids.push_back(c.at("id").get<uint32_t>());
+    std::sort(out.specialisation_ids.begin(), out.specialisation_ids.end());
   } catch (const json::exception& e) {
     throw ReflectionError(std::string("malformed shader reflection: ") + e.what());
   }

@@ -1,6 +1,7 @@
 // What a compute shader expects from its pipeline layout, read from spirv-cross's JSON reflection
 // of its SPIR-V (`spirv-cross --reflect`, run at build time by cmake/NimbusShaders.cmake): every
-// descriptor with its set, binding and type, and the size of its push-constant block.
+// descriptor with its set, binding and type, the size of its push-constant block and the ids of
+// its specialisation constants.
 #pragma once
 
 #include <cstdint>
@@ -35,6 +36,7 @@ struct ShaderBinding {
 struct ShaderInterface {
   std::vector<ShaderBinding> bindings;  // sorted by set, then binding
   uint32_t push_constant_bytes = 0;     // declared size of the push-constant block, 0 if none
+  std::vector<uint32_t> specialisation_ids;  // constant_id of each specialisation constant, rising
 
   const ShaderBinding* find(uint32_t set, uint32_t binding) const;
 };

@@ -55,9 +55,13 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   std::optional<ImageHandle> light;
   if (scene.optimise.light_volume)
     light = add_light_volume_pass(graph, params, textures, frame.counters, light_volume_size(w, h));
-  CloudTraceOutputs trace = add_cloud_trace_pass(
-      graph, params, textures, frame.counters, light, {luts.transmittance, irradiance, aerial}, w,
-      h, temporal ? uint32_t(scene.temporal.block) : 1, settings.flat_bases);
+  CloudTraceOutputs trace = add_cloud_trace_pass(graph, params, textures, frame.counters, light,
+                                                 {luts.transmittance, irradiance, aerial}, w, h,
+                                                 temporal ? uint32_t(scene.temporal.block) : 1,
+                                                 {.flags = switch_flags(scene),
+                                                  .lightning = scene.lightning.enabled,
+                                                  .profiles = !scene.clouds.profiles.empty(),
+                                                  .flat_bases = settings.flat_bases});
   ImageHandle clouds = temporal ? add_reprojection_pass(graph, params, trace, w, h) : trace.clouds;
   ImageHandle rays = add_god_rays_pass(graph, params, luts, irradiance, shadow, w, h);
   ImageHandle composite =

@@ -150,9 +150,7 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.god_rays.enabled = scene.god_rays.enabled ? 1.0f : 0.0f;
   p.lightning = make_lightning_block(scene);
   link_previous(p, nullptr);
-  p.flags = 0;
-  for (const SceneSwitch& s : scene_switches())
-    if (s.is_on(scene)) p.flags |= s.flag;
+  p.flags = switch_flags(scene);
   p.debug_view = debug_view;
   p.width = width;
   p.height = height;
@@ -164,6 +162,13 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.profiles = scene.clouds.profiles.empty() ? 0u : 1u;
   p.keys = make_scene_keys(scene);
   return p;
+}
+
+uint32_t switch_flags(const Scene& scene) {
+  uint32_t flags = 0;
+  for (const SceneSwitch& s : scene_switches())
+    if (s.is_on(scene)) flags |= s.flag;
+  return flags;
 }
 
 gpu::SceneKeys make_scene_keys(const Scene& scene) {

@@ -43,6 +43,8 @@ struct SceneSwitch {
 };
 // Every switch, in NIMBUS_SWITCHES order (the thesis's optimisations first, in its order).
 const std::vector<SceneSwitch>& scene_switches();
+// FrameParams.flags of `scene`: the flag of every switch that is on.
+uint32_t switch_flags(const Scene& scene);
 
 // Debug view names in NIMBUS_VIEW_* order (a name's position is its value): for --debug-view
 // ("base-noise") and for menus ("base noise").

@@ -7,7 +7,8 @@
 
 namespace nimbus {
 ComputePipeline::ComputePipeline(const Context& context, std::string name,
-                                 std::span<const uint32_t> spirv, PipelineLayoutDesc layout)
+                                 std::span<const uint32_t> spirv, PipelineLayoutDesc layout,
+                                 const SpecialisationConstants& constants)
     : context_(context), name_(std::move(name)), desc_(std::move(layout)) {
   VkDevice device = context.device();
   std::vector<VkDescriptorSetLayoutBinding> bindings;
@@ -38,6 +39,15 @@ ComputePipeline::ComputePipeline(const Context& context, std::string name,
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = module;
   info.stage.pName = "main";
+  std::vector<VkSpecializationMapEntry> entries;
+  std::vector<uint32_t> values;
+  for (const SpecialisationConstant& c : constants) {
+    entries.push_back({c.id, uint32_t(values.size() * sizeof(uint32_t)), sizeof(uint32_t)});
+    values.push_back(c.value);
+  }
+  VkSpecializationInfo specialisation{uint32_t(entries.size()), entries.data(),
+                                      values.size() * sizeof(uint32_t), values.data()};
+  if (!constants.empty()) info.stage.pSpecializationInfo = &specialisation;
   info.layout = layout_;
   VkResult result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
   vkDestroyShaderModule(device, module, nullptr);
@@ -57,8 +67,11 @@ PipelineCache::PipelineCache(const Context& context, SpirvLookup lookup,
     : context_(context), lookup_(std::move(lookup)), reflection_(std::move(reflection)) {}
 
 const ComputePipeline& PipelineCache::get(const std::string& shader,
-                                          const PipelineLayoutDesc& layout) {
-  auto it = pipelines_.find(shader);
+                                          const PipelineLayoutDesc& layout,
+                                          const SpecialisationConstants& constants) {
+  const std::string key =
+      constants.empty() ? shader : shader + "[" + specialisation_suffix(constants) + "]";
+  auto it = pipelines_.find(key);
   if (it != pipelines_.end()) {
     if (!(it->second->layout_desc() == layout))
       throw std::logic_error("shader '" + shader + "' requested with two different layouts");
@@ -66,8 +79,8 @@ const ComputePipeline& PipelineCache::get(const std::string& shader,
   }
   std::span<const uint32_t> spirv = lookup_(shader);
   if (spirv.empty()) throw std::logic_error("no embedded SPIR-V for shader '" + shader + "'");
-  auto pipeline = std::make_unique<ComputePipeline>(context_, shader, spirv, layout);
-  return *pipelines_.emplace(shader, std::move(pipeline)).first->second;
+  auto pipeline = std::make_unique<ComputePipeline>(context_, key, spirv, layout, constants);
+  return *pipelines_.emplace(key, std::move(pipeline)).first->second;
 }
 
 }  // namespace nimbus

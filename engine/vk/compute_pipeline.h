@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "vk/descriptor_type.h"
+#include "vk/specialisation.h"
 
 namespace nimbus {
 
@@ -29,7 +30,7 @@ struct PipelineLayoutDesc {
 class ComputePipeline {
  public:
   ComputePipeline(const Context& context, std::string name, std::span<const uint32_t> spirv,
-                  PipelineLayoutDesc layout);
+                  PipelineLayoutDesc layout, const SpecialisationConstants& constants = {});
   ~ComputePipeline();
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
@@ -54,12 +55,14 @@ class ComputePipeline {
 using SpirvLookup = std::function<std::span<const uint32_t>(std::string_view)>;
 using ReflectionLookup = std::function<std::string_view(std::string_view)>;
 
-// Creates each pipeline once, by shader name, from an embedded SPIR-V registry.
+// Creates each pipeline once, by shader name and specialisation constants, from an embedded
+// SPIR-V registry.
 class PipelineCache {
  public:
   // Without `reflection`, shaders are not checked against the passes that use them.
   PipelineCache(const Context& context, SpirvLookup lookup, ReflectionLookup reflection = {});
-  const ComputePipeline& get(const std::string& shader, const PipelineLayoutDesc& layout);
+  const ComputePipeline& get(const std::string& shader, const PipelineLayoutDesc& layout,
+                             const SpecialisationConstants& constants = {});
   const ReflectionLookup& reflection() const { return reflection_; }
 
  private:

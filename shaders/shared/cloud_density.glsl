@@ -7,7 +7,16 @@
 #define NIMBUS_CLOUD_DENSITY_GLSL
 #include "shared/cloud_math.h"
 
-bool enabled(uint flag) { return (f.flags & flag) != 0u; }
+// The optimisation switches and whether the scene names a profile table. The cloud trace defines
+// both as specialisation constants of the graph's scene (cloud_trace.glsl), so the code a
+// switch rules out is not in its pipeline; the other shaders read them from the frame.
+#ifndef NIMBUS_FLAGS
+#define NIMBUS_FLAGS f.flags
+#endif
+#ifndef NIMBUS_PROFILES
+#define NIMBUS_PROFILES (f.profiles != 0u)
+#endif
+bool enabled(uint flag) { return (NIMBUS_FLAGS & flag) != 0u; }
 
 // Work done by this invocation, added to the counters once at the end.
 uint n_steps = 0u, n_density = 0u, n_cheap = 0u, n_light = 0u;
@@ -35,7 +44,7 @@ Point locate(vec3 world) {
   // clouds.genus_type >= 0: one genus (profile row) for the whole sky.
   if (f.keys.clouds_genus_type >= 0.0) s.weather.b = f.keys.clouds_genus_type;
   s.profile = vec2(0.0, 1.0);
-  if (f.profiles != 0u) s.profile = textureLod(cloud_profiles, profile_lut_uv(s.h, s.weather.b), 0.0).rg;
+  if (NIMBUS_PROFILES) s.profile = textureLod(cloud_profiles, profile_lut_uv(s.h, s.weather.b), 0.0).rg;
   return s;
 }
 
@@ -44,7 +53,7 @@ Point locate(vec3 world) {
 float base_at(Point s, float lod) {
   vec4 noise = textureLod(base_noise, s.p * f.noise.base_frequency, lod);
   float coverage = saturate(s.weather.r * f.clouds.coverage);
-  if (f.profiles != 0u) return base_density_graded(noise, s.profile.x, coverage);
+  if (NIMBUS_PROFILES) return base_density_graded(noise, s.profile.x, coverage);
   return base_density(noise, s.h, s.weather.b, coverage);
 }
 
@@ -59,7 +68,7 @@ float density_from_base(Point s, float base, float lod) {
   vec2 curl = textureLod(noise_2d, s.p.xz * f.noise.curl_frequency, 0.0).rg * 2.0 - 1.0;
   vec3 q = s.p + vec3(curl.x, 0.0, curl.y) * f.noise.curl_strength_m * (1.0 - s.h);
   vec3 detail = textureLod(detail_noise, q * f.noise.detail_frequency, lod).rgb;
-  float erosion = f.profiles != 0u ? f.clouds.erosion * s.profile.y : f.clouds.erosion;
+  float erosion = NIMBUS_PROFILES ? f.clouds.erosion * s.profile.y : f.clouds.erosion;
   return eroded_density(base, detail, s.h, erosion) * f.clouds.density;
 }
 
@@ -70,16 +79,23 @@ const vec3 k_cone[6] = vec3[6](vec3(0.38, -0.62, 0.15), vec3(-0.70, 0.22, 0.45),
                                vec3(0.10, 0.55, -0.80), vec3(0.55, 0.35, 0.60),
                                vec3(-0.25, -0.75, -0.40), vec3(-0.60, 0.10, -0.55));
 
-// One sample of the light cone: density * length (m) of cone sample i (0-5 along the cone, 6 the
-// long-distance one), each from a coarser mip.
-float cone_sample(vec3 world, int i) {
-  vec3 sun = f.sun.direction;
+// Cone sample i (0-5 along the cone, 6 the long-distance one) of the point `world`: where it
+// lies, the mip it reads (coarser further out) and the length of ray it stands for (m).
+vec3 cone_point(vec3 world, int i) {
   float step_len = f.light.cone_length_m / 6.0;
+  if (i == 6) return world + f.sun.direction * f.light.cone_length_m * 3.0;
+  return world + f.sun.direction * (float(i) + 0.5) * step_len +
+         k_cone[i] * step_len * float(i) * 0.5;
+}
+float cone_lod(int i) { return i == 6 ? 3.0 : float(i) * 0.5; }
+float cone_length(int i) {
+  return i == 6 ? f.light.cone_length_m * 2.0 : f.light.cone_length_m / 6.0;
+}
+
+// One sample of the light cone: density * length (m) of cone sample i.
+float cone_sample(vec3 world, int i) {
   ++n_light;
-  if (i == 6) return density_at(locate(world + sun * f.light.cone_length_m * 3.0), 3.0) *
-                     f.light.cone_length_m * 2.0;
-  vec3 q = world + sun * (float(i) + 0.5) * step_len + k_cone[i] * step_len * float(i) * 0.5;
-  return density_at(locate(q), float(i) * 0.5) * step_len;
+  return density_at(locate(cone_point(world, i)), cone_lod(i)) * cone_length(i);
 }
 
 // Density toward the sun, summed along a cone of 6 samples at growing distance and spread, each

@@ -28,6 +28,16 @@ layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING + 1) uniform sampler2D sky_i
 layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING + 2) uniform sampler3D aerial_perspective;
 layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING + 3) uniform sampler2D cloud_profiles;
 
+// Specialisation constants, set by passes/cloud_trace_pass.h from the scene the graph is built
+// from (the graph is rebuilt when it changes): lavapipe runs both sides of most branches, so a
+// switch read from the frame would still pay for the code it turns off; as a constant the code
+// is not in the pipeline. The defaults are never used.
+layout(constant_id = 0) const uint k_flags = 0u;           // FrameParams.flags: NIMBUS_OPT_* bits
+layout(constant_id = 1) const bool k_lightning = false;    // lightning.enabled: flashes possible
+layout(constant_id = 2) const bool k_profiles = false;     // FrameParams.profiles != 0
+#define NIMBUS_FLAGS k_flags
+#define NIMBUS_PROFILES k_profiles
+
 #include "shared/sky.glsl"
 
 #include "shared/cloud_density.glsl"
@@ -67,22 +77,22 @@ vec3 through_air(vec3 color, float alpha, vec2 uv, float distance_m, float sunli
   return color * t + light * alpha;
 }
 
-// Optical depth toward the sun (sum(density * length), metres) at a point of the march: the
-// light cone, or with the light volume one trilinear fetch of the cone baked around the camera.
-// Two shaders, not a run-time branch: lavapipe executes both sides of every branch its lanes
-// disagree on, and of many they agree on, so the cone's 7 samples would cost every step anyway.
-float light_depth(vec3 world, float h) {
+// The light cone's samples the march takes itself per lit step: all seven (cloud_density.glsl),
+// or with the light volume the first k_cone_near, the rest read from the volume in one trilinear
+// fetch of the cone baked around the camera (light_volume.comp). Two shaders, not a run-time
+// branch: lavapipe runs both sides of a branch, so the cone would cost every step anyway.
 #ifdef NIMBUS_LIGHT_VOLUME
+const int k_cone_count = k_cone_near;
+float far_light_depth(vec3 world, float h) {
   ++n_light;
   vec3 uvw = light_volume_uvw(world.xz - f.camera.position.xz, h, f.march.max_distance_m,
                               vec3(textureSize(light_volume, 0)));
-  float near = 0.0;
-  for (int i = 0; i < k_cone_near; ++i) near += cone_sample(world, i);
-  return near + textureLod(light_volume, uvw, 0.0).r;
-#else
-  return light_density(world);
-#endif
+  return textureLod(light_volume, uvw, 0.0).r;
 }
+#else
+const int k_cone_count = 7;
+float far_light_depth(vec3 world, float h) { return 0.0; }
+#endif
 
 // Light a sample scatters toward the viewer per unit of the light reaching the cloud, through
 // optical depth `tau` toward the light at angle `cos_theta` (phase = cloud_phase there): single
@@ -104,8 +114,8 @@ float scattered_energy(float tau, float cos_theta, float phase) {
 
 // ---- lightning (renderer/lightning.h) ---------------------------------------------------------
 // Rockstar's storms (RDR2, SIGGRAPH 2019): the bolts are point lights whose light the march
-// in-scatters as it does the sun's. Only while a flash is lit (f.lightning.lit, a uniform
-// branch): a frame without one runs none of this.
+// in-scatters as it does the sun's. Only in a scene with lightning (k_lightning: without it the
+// pipeline has none of this code) and while a flash is lit (f.lightning.lit).
 
 // How much of the flash a bolt gives: the weather map at the bolt must say storm (coverage times
 // precipitation over ~0.3; both ~0.8 in a thunderstorm, under 0.2 in fair-weather cumulus). Once
@@ -154,6 +164,9 @@ vec3 flash_light(vec3 world, vec3 dir, vec4 gates) {
   return sum * f.lightning.color;
 }
 
+// Passes through the march loop (CloudCounters.passes).
+uint n_passes = 0u;
+
 void main() {
   uvec2 cell = gl_GlobalInvocationID.xy;
   uvec2 trace_size =
@@ -193,16 +206,30 @@ void main() {
     int guard = int(steps) * 2 + 8;
     vec3 ambient_bottom = texelFetch(sky_irradiance, ivec2(0, 0), 0).rgb;
     vec3 ambient_top = texelFetch(sky_irradiance, ivec2(1, 0), 0).rgb;
-    bool flash = f.lightning.lit > 0.0;
+    bool flash = k_lightning && f.lightning.lit > 0.0;
     vec4 gates = flash ? bolt_gates() : vec4(0.0);
 
-    while (t < span.y && guard-- > 0) {
-      ++n_steps;
-      vec3 world = origin + dir * t;
+    // The march and each lit step's light cone share one loop that takes one density sample per
+    // pass: with `cone` < 0 the next step along the ray, else cone sample `cone` of the step held
+    // in the lit_* values. lavapipe runs a loop's whole body for its 8 lanes while any lane is
+    // still in it, so a step with its cone inside cost eight samples wherever one lane of eight
+    // needed them (and on every cheap, empty-space step); here the group pays one sample a pass,
+    // the lanes in cloud taking more passes. The same samples, in the same order, as a step
+    // followed by its cone: the picture is unchanged.
+    int cone = -1;
+    vec3 lit_world = vec3(0.0);
+    float lit_h = 0.0, lit_density = 0.0, lit_absorb = 1.0, lit_depth = 0.0;
+    for (;;) {
+      bool stepping = cone < 0;
+      if (stepping && !(t < span.y && guard-- > 0)) break;
+      ++n_passes;
+      if (stepping) ++n_steps;
+      vec3 world = stepping ? origin + dir * t : cone_point(lit_world, cone);
+      float lod = stepping ? 0.0 : cone_lod(cone);
       Point s = locate(world);
       // One base fetch serves both the cheap sample and the full one (same point, same mip).
-      float base = base_at(s, 0.0);
-      if (!in_cloud) {
+      float base = base_at(s, lod);
+      if (stepping && !in_cloud) {
         // Empty-space skipping: cheap samples at double the step until one finds cloud, then
         // step back one step and sample fully from there.   [7.4]
         ++n_cheap;
@@ -215,30 +242,46 @@ void main() {
         t = max(t - dt, span.x);
         continue;
       }
-      float density = density_from_base(s, base, 0.0);
-      bool light_here = density > 0.0 || !enabled(NIMBUS_OPT_CHEAP_LIGHTING);
-      // Precipitation absorbs more: rain clouds are darker.   [5.6]
-      float absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
-      float tau_light = 0.0;
-      if (light_here) tau_light = light_depth(world, s.h) * sigma * absorb;
-      if (density > 0.0) {
+      float density = density_from_base(s, base, lod);
+      if (stepping) {
+        lit_world = world;
+        lit_h = s.h;
+        lit_density = density;
+        // Precipitation absorbs more: rain clouds are darker.   [5.6]
+        lit_absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
+        lit_depth = 0.0;
+        // Cheap lighting: no cone where the step found no cloud.   [7.3]
+        if (density > 0.0 || !enabled(NIMBUS_OPT_CHEAP_LIGHTING)) {
+          cone = 0;
+          continue;
+        }
+      } else {
+        ++n_light;
+        lit_depth += density * cone_length(cone);
+        if (++cone < k_cone_count) continue;
+        cone = -1;
+        lit_depth += far_light_depth(lit_world, lit_h);
+      }
+      // The step at t is sampled and its cone summed: light it.
+      float tau_light = lit_depth * sigma * lit_absorb;
+      if (lit_density > 0.0) {
         empty_run = 0;
-        float sigma_t = sigma * density;
+        float sigma_t = sigma * lit_density;
         float energy = scattered_energy(tau_light, cos_theta, phase);
         // Bases get less in-scattered light than tops (Schneider 2017's height term).
-        float vertical = pow(saturate(remap(s.h, 0.07, 0.24, 0.25, 1.0)), 0.8);
+        float vertical = pow(saturate(remap(lit_h, 0.07, 0.24, 0.25, 1.0)), 0.8);
 #ifdef NIMBUS_FLAT_BASES
         vertical = 1.0;  // clouds_flat_bases.comp: for the comparison with the path tracer
 #endif
-        vec3 ambient = ambient_at(ambient_bottom, ambient_top, s.h, sunlight) * sky_visibility(tau_light);
-        vec3 radiance = (sun_at(world, sunlight) * energy * vertical + ambient) / absorb;
-        if (flash) radiance += flash_light(world, dir, gates) / absorb;
+        vec3 ambient = ambient_at(ambient_bottom, ambient_top, lit_h, sunlight) * sky_visibility(tau_light);
+        vec3 radiance = (sun_at(lit_world, sunlight) * energy * vertical + ambient) / lit_absorb;
+        if (flash) radiance += flash_light(lit_world, dir, gates) / lit_absorb;
         float step_transmittance = exp(-sigma_t * dt);
         color += transmittance * radiance * (1.0 - step_transmittance);
         depth_sum += transmittance * (1.0 - step_transmittance) * t;
         depth_weight += transmittance * (1.0 - step_transmittance);
         transmittance *= step_transmittance;
-        debug_density += density * dt;
+        debug_density += lit_density * dt;
         debug_light = max(debug_light, tau_light);
         if (transmittance < 0.01 && enabled(NIMBUS_OPT_EARLY_TERMINATION)) break;
       } else if (enabled(NIMBUS_OPT_EMPTY_SPACE_SKIPPING) && ++empty_run >= 4) {
@@ -266,13 +309,16 @@ void main() {
   // One atomic per subgroup and counter, not per invocation.
   uint rays = subgroupAdd(span.y > span.x ? 1u : 0u), steps = subgroupAdd(n_steps),
        density = subgroupAdd(n_density), cheap = subgroupAdd(n_cheap),
-       light = subgroupAdd(n_light);
+       light = subgroupAdd(n_light), passes = subgroupAdd(n_passes),
+       subgroup_passes = subgroupMax(n_passes) * gl_SubgroupSize;
   if (subgroupElect()) {
     atomicAdd(counters.rays, rays);
     atomicAdd(counters.steps, steps);
     atomicAdd(counters.density_samples, density);
     atomicAdd(counters.cheap_samples, cheap);
     atomicAdd(counters.light_samples, light);
+    atomicAdd(counters.passes, passes);
+    atomicAdd(counters.subgroup_passes, subgroup_passes);
   }
 }
 #endif
