@@ -8,16 +8,25 @@
 
 namespace nimbus {
 
+// The shader for a trace block (temporal.block, 2 or 4) and a scene with or without lightning:
+// compiled variants, not run-time switches (shaders/shared/reproject_main.glsl says why).
+inline const char* reprojection_shader(uint32_t block, bool lightning) {
+  if (block == 4) return lightning ? "reproject_block4_lightning" : "reproject_block4";
+  return lightning ? "reproject_lightning" : "reproject";
+}
+
 // Full-resolution clouds from the quarter-resolution trace and last frame's result, which it
-// keeps as a history image and returns.
+// keeps as a history image and returns. `block` must be the trace's (f.temporal.trace_scale);
+// `lightning`: the scene's lightning.enabled.
 inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_params,
                                          const CloudTraceOutputs& trace, uint32_t width,
-                                         uint32_t height) {
+                                         uint32_t height, uint32_t block = 2,
+                                         bool lightning = false) {
   ImageHandle history = graph.create_history_image(
       "clouds (reprojected)",
       {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   graph.add_pass("reprojection")
-      .shader("reproject")
+      .shader(reprojection_shader(block, lightning))
       .storage_read(frame_params)
       .sampled_read(trace.clouds)
       .sampled_read(trace.depth)

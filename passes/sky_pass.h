@@ -9,28 +9,42 @@
 
 namespace nimbus {
 
+// What of the sky a scene draws, fixed while its graph stands: each is a compiled variant of the
+// pass's shader (shaders/shared/sky_main.glsl says why), not a run-time switch.
+struct SkyVariant {
+  bool preetham = false;  // sky.model = preetham
+  bool cirrus = false;    // cirrus.coverage > 0
+};
+
+// The shader of a variant: sky.comp, sky_cirrus.comp, sky_preetham.comp, sky_preetham_cirrus.comp.
+inline const char* sky_shader(SkyVariant v) {
+  if (v.preetham) return v.cirrus ? "sky_preetham_cirrus" : "sky_preetham";
+  return v.cirrus ? "sky_cirrus" : "sky";
+}
+
 // Sky, sun disc, ground and cirrus into a new HDR image, from the sky-view LUT
 // (sky_view_pass.h), the transmittance LUT and the sky light at the cloud layer
 // (sky_irradiance_pass.h).
 inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
                                 const CloudTextureHandles& textures, ImageHandle sky_view,
                                 const AtmosphereLuts& luts, ImageHandle sky_irradiance,
-                                ImageHandle cloud_shadow_map, uint32_t width, uint32_t height) {
+                                ImageHandle cloud_shadow_map, uint32_t width, uint32_t height,
+                                SkyVariant variant = {}) {
   ImageHandle sky = graph.create_image(
       "sky", {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
-  graph.add_pass("sky")
-      .shader("sky")
+  PassBuilder pass = graph.add_pass("sky");
+  pass.shader(sky_shader(variant))
       .storage_read(frame_params)
-      .sampled_read(textures.noise2d, SamplerKind::LinearRepeat)
       .storage_write(sky)
       .sampled_read(sky_view)
       .sampled_read(luts.transmittance)
       .sampled_read(sky_irradiance)
-      .sampled_read(cloud_shadow_map)  // cloud_shadow_pass.h: shadows on the ground
-      .execute([=](PassContext& ctx) {
-        ctx.dispatch(PassContext::groups(width, NIMBUS_TILE),
-                     PassContext::groups(height, NIMBUS_TILE));
-      });
+      .sampled_read(cloud_shadow_map);  // cloud_shadow_pass.h: shadows on the ground
+  // Bindings follow the declarations: the cirrus' texture last, where only its variants have it.
+  if (variant.cirrus) pass.sampled_read(textures.noise2d, SamplerKind::LinearRepeat);
+  pass.execute([=](PassContext& ctx) {
+    ctx.dispatch(PassContext::groups(width, NIMBUS_TILE), PassContext::groups(height, NIMBUS_TILE));
+  });
   return sky;
 }
 

@@ -114,7 +114,7 @@ std::vector<glm::vec3> shadowed_air(const gpu::FrameParams& f, uint32_t w, uint3
 }
 
 TEST(PropertyGodRays, CloudShadowTakesTheSunlitAirAwayMostTowardTheSun) {
-  const uint32_t w = 96, h = 54, rw = w / 2, rh = h / 2;
+  const uint32_t w = 96, h = 54, rw = w / k_god_rays_scale, rh = h / k_god_rays_scale_y;
   Scene scene = embedded_scene("toward-sun");
   scene.tonemap.auto_exposure = false;
   const gpu::FrameParams f = make_frame_params(scene, w, h, 0, NIMBUS_VIEW_NONE);
@@ -122,7 +122,7 @@ TEST(PropertyGodRays, CloudShadowTakesTheSunlitAirAwayMostTowardTheSun) {
   const std::vector<glm::vec3> shade = shadowed_air(f, w, h, 0.0f);
   const std::vector<glm::vec3> half = shadowed_air(f, w, h, 0.5f);
   ASSERT_EQ(shade.size(), size_t(rw) * rh);
-  // The half-resolution pixel looking most nearly at the sun, and the one least.
+  // The god-ray pixel looking most nearly at the sun, and the one least.
   size_t toward = 0, away = 0;
   float best = -2, worst = 2;
   for (uint32_t y = 0; y < rh; ++y)

@@ -162,6 +162,30 @@ TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
       if (!pass.shader.empty()) ++with_shader, used.insert(pass.shader);
     EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
   }
+  // The sky's and the reprojection's compiled variants (sky_pass.h, reprojection_pass.h): the
+  // sky models with and without cirrus, temporal blocks 2 and 4 with and without lightning.
+  for (const char* model : {"atmosphere", "preetham"})
+    for (float cirrus : {0.0f, 0.5f})
+      for (int block : {2, 4})
+        for (bool lightning : {false, true}) {
+          SCOPED_TRACE(std::string(model) + (cirrus > 0 ? ", cirrus" : "") + ", block " +
+                       std::to_string(block) + (lightning ? ", lightning" : ""));
+          RenderGraph graph;
+          CloudTextureHandles textures;
+          add_noise_bake_passes(graph, textures);
+          textures.weather = add_weather_pass(graph, gpu::WeatherParams{.size = 512});
+          textures.profiles = profile_lut_stand_in(graph);
+          FrameSettings settings{.scene = default_scene(), .width = 32, .height = 18};
+          settings.scene.sky.model = model;
+          settings.scene.cirrus.coverage = cirrus;
+          settings.scene.temporal.block = block;
+          settings.scene.lightning.enabled = lightning;
+          build_frame_graph(graph, settings, textures);
+          size_t with_shader = 0;
+          for (const PassDecl& pass : graph.passes())
+            if (!pass.shader.empty()) ++with_shader, used.insert(pass.shader);
+          EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
+        }
   // The path-traced reference's graph (nimbus reference).
   {
     RenderGraph graph;

@@ -20,6 +20,10 @@
 
 namespace nimbus {
 
+SkyVariant sky_variant_of(const Scene& scene) {
+  return {.preetham = scene.sky.model == "preetham", .cirrus = scene.cirrus.coverage > 0.0f};
+}
+
 FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
                              const CloudTextureHandles& textures) {
   const uint32_t w = settings.width, h = settings.height;
@@ -51,14 +55,18 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   // and the air along each view ray (god rays).
   ImageHandle shadow = add_cloud_shadow_pass(graph, params, textures, cloud_shadow_size(w, h));
   ImageHandle aerial = add_aerial_perspective_pass(graph, params, luts, shadow);
-  ImageHandle sky = add_sky_pass(graph, params, textures, sky_view, luts, irradiance, shadow, w, h);
+  ImageHandle sky = add_sky_pass(graph, params, textures, sky_view, luts, irradiance, shadow, w, h,
+                                 sky_variant_of(scene));
   std::optional<ImageHandle> light;
   if (scene.optimise.light_volume)
     light = add_light_volume_pass(graph, params, textures, frame.counters, light_volume_size(w, h));
   CloudTraceOutputs trace = add_cloud_trace_pass(
       graph, params, textures, frame.counters, light, {luts.transmittance, irradiance, aerial}, w,
       h, temporal ? uint32_t(scene.temporal.block) : 1, settings.flat_bases);
-  ImageHandle clouds = temporal ? add_reprojection_pass(graph, params, trace, w, h) : trace.clouds;
+  ImageHandle clouds =
+      temporal ? add_reprojection_pass(graph, params, trace, w, h, uint32_t(scene.temporal.block),
+                                       scene.lightning.enabled)
+               : trace.clouds;
   ImageHandle rays = add_god_rays_pass(graph, params, luts, irradiance, shadow, w, h);
   ImageHandle composite =
       add_composite_pass(graph, sky, clouds, rays, trace.debug, textures, settings.debug_view);

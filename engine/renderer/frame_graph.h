@@ -9,6 +9,7 @@
 #include "io/scene.h"
 #include "io/texture_files.h"
 #include "passes/passes.h"
+#include "passes/sky_pass.h"
 
 namespace nimbus {
 
@@ -40,5 +41,9 @@ struct FrameGraph {
 // creates the pipelines when it is built.
 FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
                              const CloudTextureHandles& textures);
+
+// The sky pass's compiled variant for `scene` (passes/sky_pass.h): its sky model and cirrus. Every
+// key it reads rebuilds the demo's graph when edited (structure_key in demo_command.cpp).
+SkyVariant sky_variant_of(const Scene& scene);
 
 }  // namespace nimbus

@@ -11,6 +11,7 @@
 #include "passes/sky_irradiance_pass.h"
 #include "passes/sky_pass.h"
 #include "passes/sky_view_pass.h"
+#include "renderer/frame_graph.h"
 #include "renderer/frame_limits.h"
 #include "renderer/frame_params.h"
 #include "renderer/renderer.h"
@@ -62,8 +63,8 @@ ImageHandle add_reference_passes(RenderGraph& graph, const ReferenceRequest& req
   // The aerial perspective and the ground are shadowed by the clouds as in the real-time frame.
   ImageHandle shadow = add_cloud_shadow_pass(graph, params, textures, cloud_shadow_size(w, h));
   lights.aerial = add_aerial_perspective_pass(graph, params, luts, shadow);
-  lights.sky =
-      add_sky_pass(graph, params, textures, lights.sky_view, luts, lights.irradiance, shadow, w, h);
+  lights.sky = add_sky_pass(graph, params, textures, lights.sky_view, luts, lights.irradiance,
+                            shadow, w, h, sky_variant_of(scene));
   return add_reference_pass(graph, params, textures, lights, w, h, request.samples);
 }
 

@@ -42,10 +42,14 @@ vec3 sky_view_radiance(sampler2D sky_view, vec3 dir, float sunlight) {
 vec3 sun_disc_radiance(sampler2D transmittance_lut, vec3 dir, float sunlight) {
   float cos_sun = dot(dir, f.sun.direction);
   float disc = smoothstep(f.sun.cos_disc_radius, mix(f.sun.cos_disc_radius, 1.0, 0.3), cos_sun);
-  if (disc <= 0.0) return vec3(0.0);
-  float r = camera_radius_km();
-  vec3 t = sun_transmittance(transmittance_lut, f.atmosphere, r, dir.y);
-  return sunlight * t * disc * 2000.0;
+  vec3 radiance = vec3(0.0);
+  // A loop of 0 or 1 trips, not an if: lavapipe (Mesa 22.3) runs both sides of every branch but
+  // leaves a loop once none of its 8 lanes is in it, so only blocks on the disc fetch the LUT.
+  for (int once = disc > 0.0 ? 1 : 0; once > 0; --once) {
+    vec3 t = sun_transmittance(transmittance_lut, f.atmosphere, camera_radius_km(), dir.y);
+    radiance = sunlight * t * disc * 2000.0;
+  }
+  return radiance;
 }
 
 #endif
