@@ -18,7 +18,8 @@
 #    newer keys still works; a scene the baseline cannot render shows "n/a".
 #
 # Prints both tables as Markdown and writes them to SPEED_OUT (default docs/bench/speed.md,
-# replaced only when the run completes). Settings (environment):
+# replaced only when the run completes), and the GPU-time table as a bar chart beside it
+# (speed.svg). Settings (environment):
 #   ROUNDS=3  RESOLUTIONS="640x360 1280x720 1920x1080"  QUALITY_SIZE=320x180
 #   REF_FRAMES=16  STEPS_FACTOR=4  SCENES="all shipped"  SKIP_SPEED=0  SKIP_QUALITY=0
 #   SKIP_GPU_TIMES=0 (1: only the CPU-time table of step 1)
@@ -140,7 +141,26 @@ if [ "$SKIP_SPEED" = 0 ] && [ "${SKIP_GPU_TIMES:-0}" = 0 ]; then
       awk -v a="$(tail -n1 "$tmp/a_frame")" -v b="$(tail -n1 "$tmp/b_frame")" 'BEGIN { printf "%.2f\n", a / b }' >>"$tmp/ratio"
     done
     say "| $res | $frames x $ROUNDS | $(median <"$tmp/a_frame") | $(median <"$tmp/b_frame") | $(median <"$tmp/a_cloud") | $(median <"$tmp/b_cloud") | $(paste -sd' ' "$tmp/ratio") | $(median <"$tmp/ratio") |"
+    echo "$res $(median <"$tmp/a_frame") $(median <"$tmp/b_frame") $(median <"$tmp/ratio")" >>"$tmp/chart"
   done
+  # The chart: per resolution, both builds' median frame as bars (scaled to the slowest), the
+  # ratio above them; written beside SPEED_OUT as its .svg.
+  awk 'BEGIN { n = 0; top = 0 }
+    { res[n] = $1; a[n] = $2; b[n] = $3; r[n] = $4; if ($2 > top) top = $2; if ($3 > top) top = $3; n++ }
+    END {
+      w = 120 * n + 80; h = 300
+      printf "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" font-family=\"sans-serif\" font-size=\"12\">\n", w, h
+      printf "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
+      printf "<text x=\"10\" y=\"18\">default frame, median GPU ms: baseline (grey) and new (blue)</text>\n"
+      for (i = 0; i < n; i++) {
+        x = 60 + 120 * i; ha = 200 * a[i] / top; hb = 200 * b[i] / top
+        printf "<rect x=\"%d\" y=\"%.1f\" width=\"40\" height=\"%.1f\" fill=\"#999\"/>\n", x, 250 - ha, ha
+        printf "<rect x=\"%d\" y=\"%.1f\" width=\"40\" height=\"%.1f\" fill=\"#3b7dd8\"/>\n", x + 42, 250 - hb, hb
+        printf "<text x=\"%d\" y=\"%.1f\">%.0f</text><text x=\"%d\" y=\"%.1f\">%.0f</text>\n", x, 246 - ha, a[i], x + 42, 246 - hb, b[i]
+        printf "<text x=\"%d\" y=\"268\">%s</text><text x=\"%d\" y=\"284\">%.2fx</text>\n", x + 10, res[i], x + 28, r[i]
+      }
+      print "</svg>"
+    }' "$tmp/chart" >"$tmp/chart.svg"
   say ""
   say "Ratio: baseline frame time / new frame time in the same round (above 1: the new build is faster)."
   say ""
@@ -188,3 +208,7 @@ fi
 
 cp "$report" "$SPEED_OUT.tmp" && mv "$SPEED_OUT.tmp" "$SPEED_OUT"
 echo "wrote $SPEED_OUT" >&2
+if [ -s "$tmp/chart.svg" ]; then
+  cp "$tmp/chart.svg" "${SPEED_OUT%.md}.svg.tmp" && mv "${SPEED_OUT%.md}.svg.tmp" "${SPEED_OUT%.md}.svg"
+  echo "wrote ${SPEED_OUT%.md}.svg" >&2
+fi

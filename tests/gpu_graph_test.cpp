@@ -36,6 +36,22 @@ gpu::TestParams params(float v) {
   return {glm::vec4(v), W, H};
 }
 
+// Copies a W x H RGBA32F image into a host-read buffer at the end of the frame.
+void add_readback_pass(RenderGraph& graph, ImageHandle image, BufferHandle readback) {
+  graph.add_pass("readback")
+      .transfer_src(image)
+      .transfer_dst(readback)
+      .execute([=](PassContext& ctx) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {W, H, 1};
+        vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(image).image(),
+                               access_info(Access::TransferSrc).layout,
+                               ctx.buffer(readback).buffer(), 1, &region);
+      });
+  graph.mark_output(readback, Access::HostRead);
+}
+
 // Six passes: fill a; b = a + 10 (sampled); fill c (aliases a); d = b + c (storage + sampled);
 // history += d; readback of the history. Per frame f: a = f+1, c = 100 (f+1), so
 // d = 101 f + 111 and after n frames the history holds sum_{f<n} d.
@@ -85,19 +101,7 @@ struct SumGraph {
         .storage_read(d)
         .storage_write(history)
         .execute([=](PassContext& ctx) { ctx.dispatch(params(0), gx, gy); });
-    ImageHandle h_ = history;
-    graph.add_pass("readback")
-        .transfer_src(history)
-        .transfer_dst(readback)
-        .execute([=, this](PassContext& ctx) {
-          VkBufferImageCopy region{};
-          region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-          region.imageExtent = {W, H, 1};
-          vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(h_).image(),
-                                 access_info(Access::TransferSrc).layout,
-                                 ctx.buffer(readback).buffer(), 1, &region);
-        });
-    graph.mark_output(readback, Access::HostRead);
+    add_readback_pass(graph, history, readback);
   }
 };
 
@@ -280,18 +284,7 @@ std::vector<float> run_specialised_fill(TestRig& rig, uint32_t offset) {
         ctx.dispatch(params(1.5f), PassContext::groups(W, NIMBUS_TILE),
                      PassContext::groups(H, NIMBUS_TILE));
       });
-  graph.add_pass("readback")
-      .transfer_src(image)
-      .transfer_dst(readback)
-      .execute([=](PassContext& ctx) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {W, H, 1};
-        vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(image).image(),
-                               access_info(Access::TransferSrc).layout,
-                               ctx.buffer(readback).buffer(), 1, &region);
-      });
-  graph.mark_output(readback, Access::HostRead);
+  add_readback_pass(graph, image, readback);
   Buffer buffer(rig.context, rig.allocator, VkDeviceSize(W) * H * 16,
                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostReadback, "readback");
   GpuGraph gpu(rig.context, rig.allocator, rig.samplers, rig.pipelines, std::move(graph));

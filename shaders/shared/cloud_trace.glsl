@@ -251,9 +251,16 @@ void main() {
         lit_absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
         lit_depth = 0.0;
         // Cheap lighting: no cone where the step found no cloud.   [7.3]
-        if (density > 0.0 || !enabled(NIMBUS_OPT_CHEAP_LIGHTING)) {
+        if (enabled(NIMBUS_OPT_CHEAP_LIGHTING) && density > 0.0) {
           cone = 0;
           continue;
+        }
+        // Without it every step is lit and the lanes march their cones in lock-step: the cone
+        // inline, so that the lighting below runs once a step rather than once a cone sample
+        // (the same samples and sums as the cone passes).
+        if (!enabled(NIMBUS_OPT_CHEAP_LIGHTING)) {
+          for (int i = 0; i < k_cone_count; ++i) lit_depth += cone_sample(world, i);
+          lit_depth += far_light_depth(world, s.h);
         }
       } else {
         ++n_light;

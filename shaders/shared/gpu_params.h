@@ -470,10 +470,10 @@ struct CloudCounters {
   uint density_samples;  // full density evaluations (with detail noise)
   uint cheap_samples;    // base-only evaluations
   uint light_samples;    // light-cone samples
-  // Passes through the march loop (one density sample each, clouds.comp): summed over the
-  // invocations, and over the subgroups of the largest count in each, times the subgroup's
-  // size. A SIMD device pays for the second; passes / subgroup_passes is the share of its
-  // lanes doing work.
+  // Passes through the march loop (one density sample each, clouds.comp; a step and its whole
+  // cone with optimise.cheap_lighting off): summed over the invocations, and over the
+  // subgroups of the largest count in each, times the subgroup's size. A SIMD device pays for
+  // the second; passes / subgroup_passes is the share of its lanes doing work.
   uint passes;
   uint subgroup_passes;
   uint pad0;
