@@ -33,13 +33,13 @@ struct CloudAtmosphere {
   ImageHandle irradiance;     // sky_irradiance_pass.h
   ImageHandle aerial;         // aerial_perspective_pass.h
 };
-// What the trace's pipeline is specialised for (cloud_trace.glsl's constants 0-2), fixed for the
+// What the trace's pipeline is specialised for (cloud_trace.glsl's constants 0-3), fixed for the
 // graph's lifetime: code the scene cannot reach is left out of the pipeline.
 struct CloudTraceSwitches {
   uint32_t flags = 0;       // NIMBUS_OPT_* bits of the scene (switch_flags, frame_params.h)
   bool lightning = false;   // lightning.enabled: flashes can light the clouds
   bool profiles = false;    // clouds.profiles names a table (the profile LUT is sampled)
-  bool flat_bases = false;  // tests: without the base-darkening term, clouds_flat_bases.comp
+  bool flat_bases = false;  // tests: without the base-darkening term (the reference's tests)
 };
 inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle frame_params,
                                               const CloudTextureHandles& textures,
@@ -57,12 +57,11 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
                          {.width = w, .height = h, .format = VK_FORMAT_R32_SFLOAT}),
       graph.create_image("cloud debug" + suffix, desc)};
   PassBuilder pass = graph.add_pass("cloud trace" + suffix);
-  pass.shader(light_volume          ? "clouds_light_volume"
-              : switches.flat_bases ? "clouds_flat_bases"
-                                    : "clouds")
+  pass.shader(light_volume ? "clouds_light_volume" : "clouds")
       .specialise(0, switches.flags)
       .specialise(1, switches.lightning ? 1u : 0u)
       .specialise(2, switches.profiles ? 1u : 0u)
+      .specialise(3, switches.flat_bases ? 1u : 0u)
       .uniform_read(frame_params)
       .sampled_read(textures.base, SamplerKind::LinearRepeat)
       .sampled_read(textures.detail, SamplerKind::LinearRepeat)

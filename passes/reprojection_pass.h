@@ -8,16 +8,10 @@
 
 namespace nimbus {
 
-// The shader for a trace block (temporal.block, 2 or 4) and a scene with or without lightning:
-// compiled variants, not run-time switches (shaders/shared/reproject_main.glsl says why).
-inline const char* reprojection_shader(uint32_t block, bool lightning) {
-  if (block == 4) return lightning ? "reproject_block4_lightning" : "reproject_block4";
-  return lightning ? "reproject_lightning" : "reproject";
-}
-
 // Full-resolution clouds from the quarter-resolution trace and last frame's result, which it
 // keeps as a history image and returns. `block` must be the trace's (f.temporal.trace_scale);
-// `lightning`: the scene's lightning.enabled.
+// `lightning`: the scene's lightning.enabled. Both are specialisation constants of the shader
+// (reproject.comp says why), so the pipeline holds only the code the scene can reach.
 inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_params,
                                          const CloudTraceOutputs& trace, uint32_t width,
                                          uint32_t height, uint32_t block = 2,
@@ -26,7 +20,9 @@ inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_
       "clouds (reprojected)",
       {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   graph.add_pass("reprojection")
-      .shader(reprojection_shader(block, lightning))
+      .shader("reproject")
+      .specialise(0, block)
+      .specialise(1, lightning ? 1u : 0u)
       .storage_read(frame_params)
       .sampled_read(trace.clouds)
       .sampled_read(trace.depth)

@@ -48,7 +48,7 @@ ReferenceResult reference(const Scene& scene, uint32_t spp, uint32_t first_sampl
 }
 
 // The real-time frame's linear RGBA, every pixel traced every frame, `frames` frames averaged.
-// `flat_bases`: without the march's base-darkening height term (clouds_flat_bases.comp).
+// `flat_bases`: without the march's base-darkening height term (cloud_trace.glsl's k_flat_bases).
 std::vector<float> real_time(Scene scene, uint32_t frames, bool flat_bases = false) {
   apply_overrides(scene, {"temporal.enabled=false", "god_rays.enabled=false"});
   RenderRequest request{

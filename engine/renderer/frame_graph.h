@@ -24,8 +24,9 @@ struct FrameSettings {
   std::shared_ptr<const Scene> live;
   // When set, the weather map instead of the scene's (the demo's painter).
   std::shared_ptr<const Rgba8Image> painted_weather;
-  // Tests: the cloud trace without the base-darkening term (clouds_flat_bases.comp), for the
-  // single-scattering comparison with the path-traced reference. Ignored with the light volume.
+  // Tests: the cloud trace without the base-darkening term (a specialisation constant of its
+  // shader, cloud_trace.glsl), for the single-scattering comparison with the path-traced
+  // reference.
   bool flat_bases = false;
 };
 

@@ -1,7 +1,6 @@
-// The cloud trace's shader body, compiled three times: clouds.comp (the light cone per step),
-// clouds_light_volume.comp (NIMBUS_LIGHT_VOLUME: the cone read from the light volume) and
-// clouds_flat_bases.comp (NIMBUS_FLAT_BASES: without the height term that darkens cloud bases,
-// for the single-scattering comparison with the path-traced reference; tests only).
+// The cloud trace's shader body, compiled twice: clouds.comp (the light cone per step) and
+// clouds_light_volume.comp (NIMBUS_LIGHT_VOLUME: the cone read from the light volume, with one
+// binding more). Everything else a scene switches is a specialisation constant (below).
 #ifndef NIMBUS_CLOUD_TRACE_GLSL
 #define NIMBUS_CLOUD_TRACE_GLSL
 #include "shared/gpu_params.h"
@@ -35,6 +34,9 @@ layout(set = 0, binding = NIMBUS_ATMOSPHERE_BINDING + 3) uniform sampler2D cloud
 layout(constant_id = 0) const uint k_flags = 0u;           // FrameParams.flags: NIMBUS_OPT_* bits
 layout(constant_id = 1) const bool k_lightning = false;    // lightning.enabled: flashes possible
 layout(constant_id = 2) const bool k_profiles = false;     // FrameParams.profiles != 0
+// Tests: without the height term that darkens cloud bases, for the single-scattering comparison
+// with the path-traced reference (FrameSettings.flat_bases).
+layout(constant_id = 3) const bool k_flat_bases = false;
 #define NIMBUS_FLAGS k_flags
 #define NIMBUS_PROFILES k_profiles
 
@@ -277,9 +279,7 @@ void main() {
         float energy = scattered_energy(tau_light, cos_theta, phase);
         // Bases get less in-scattered light than tops (Schneider 2017's height term).
         float vertical = pow(saturate(remap(lit_h, 0.07, 0.24, 0.25, 1.0)), 0.8);
-#ifdef NIMBUS_FLAT_BASES
-        vertical = 1.0;  // clouds_flat_bases.comp: for the comparison with the path tracer
-#endif
+        if (k_flat_bases) vertical = 1.0;
         vec3 ambient = ambient_at(ambient_bottom, ambient_top, lit_h, sunlight) * sky_visibility(tau_light);
         vec3 radiance = (sun_at(lit_world, sunlight) * energy * vertical + ambient) / lit_absorb;
         if (flash) radiance += flash_light(lit_world, dir, gates) / lit_absorb;
