@@ -8,4 +8,5 @@
 // optimisation of the thesis is a switch in f.flags; with all of them off the picture is the same, only slower.
 // [6.3-6.7, 7.1-7.4]
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_vote : require
 #include "shared/cloud_trace.glsl"

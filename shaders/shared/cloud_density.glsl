@@ -79,13 +79,25 @@ const vec3 k_cone[6] = vec3[6](vec3(0.38, -0.62, 0.15), vec3(-0.70, 0.22, 0.45),
                                vec3(0.10, 0.55, -0.80), vec3(0.55, 0.35, 0.60),
                                vec3(-0.25, -0.75, -0.40), vec3(-0.60, 0.10, -0.55));
 
+// k_cone[i], by selects rather than an index: the march's cone index varies per lane, and
+// lavapipe reads a constant array at a varying index through memory, which cost 12-20% of the
+// trace at 640x360 (186-200 ms with the index, 161-163 without, two runs).
+vec3 cone_offset(int i) {
+  vec3 v = k_cone[5];
+  v = i == 4 ? k_cone[4] : v;
+  v = i == 3 ? k_cone[3] : v;
+  v = i == 2 ? k_cone[2] : v;
+  v = i == 1 ? k_cone[1] : v;
+  return i == 0 ? k_cone[0] : v;
+}
+
 // Cone sample i (0-5 along the cone, 6 the long-distance one) of the point `world`: where it
 // lies, the mip it reads (coarser further out) and the length of ray it stands for (m).
 vec3 cone_point(vec3 world, int i) {
   float step_len = f.light.cone_length_m / 6.0;
   if (i == 6) return world + f.sun.direction * f.light.cone_length_m * 3.0;
   return world + f.sun.direction * (float(i) + 0.5) * step_len +
-         k_cone[i] * step_len * float(i) * 0.5;
+         cone_offset(i) * step_len * float(i) * 0.5;
 }
 float cone_lod(int i) { return i == 6 ? 3.0 : float(i) * 0.5; }
 float cone_length(int i) {

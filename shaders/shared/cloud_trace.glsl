@@ -166,6 +166,21 @@ vec3 flash_light(vec3 world, vec3 dir, vec4 gates) {
   return sum * f.lightning.color;
 }
 
+// Light a lit step at `world` (relative height h, optical depth tau_light toward the sun,
+// absorption `absorb`) scatters toward the viewer along `dir`, per unit of its opacity.
+vec3 step_radiance(vec3 world, float h, float tau_light, float absorb, vec3 dir, float cos_theta,
+                   float phase, float sunlight, vec3 ambient_bottom, vec3 ambient_top, bool flash,
+                   vec4 gates) {
+  float energy = scattered_energy(tau_light, cos_theta, phase);
+  // Bases get less in-scattered light than tops (Schneider 2017's height term).
+  float vertical = pow(saturate(remap(h, 0.07, 0.24, 0.25, 1.0)), 0.8);
+  if (k_flat_bases) vertical = 1.0;
+  vec3 ambient = ambient_at(ambient_bottom, ambient_top, h, sunlight) * sky_visibility(tau_light);
+  vec3 radiance = (sun_at(world, sunlight) * energy * vertical + ambient) / absorb;
+  if (flash) radiance += flash_light(world, dir, gates) / absorb;
+  return radiance;
+}
+
 // Passes through the march loop (CloudCounters.passes).
 uint n_passes = 0u;
 
@@ -221,80 +236,131 @@ void main() {
     int cone = -1;
     vec3 lit_world = vec3(0.0);
     float lit_h = 0.0, lit_density = 0.0, lit_absorb = 1.0, lit_depth = 0.0;
-    for (;;) {
-      bool stepping = cone < 0;
-      if (stepping && !(t < span.y && guard-- > 0)) break;
-      ++n_passes;
-      if (stepping) ++n_steps;
-      vec3 world = stepping ? origin + dir * t : cone_point(lit_world, cone);
-      float lod = stepping ? 0.0 : cone_lod(cone);
-      Point s = locate(world);
-      // One base fetch serves both the cheap sample and the full one (same point, same mip).
-      float base = base_at(s, lod);
-      if (stepping && !in_cloud) {
-        // Empty-space skipping: cheap samples at double the step until one finds cloud, then
-        // step back one step and sample fully from there.   [7.4]
+    // A lit step whose light is not yet added (its radiance, the octaves, the sun through the
+    // atmosphere and the sky light, is much of a pass's cost): where it is, its optical depth
+    // toward the sun, its absorption, the transmittance in front of it and its opacity. lavapipe
+    // (Mesa 22.3) runs every block of a loop's body on every pass, whatever its lanes' branches
+    // say (a loop's body, too, at least once), so lighting inside the sampling loop costs every
+    // pass, though each lane ends a lit step once in 8 passes. Instead the sampling loop holds
+    // each lane's last lit step and is left by all lanes at once when some lane is about to end
+    // another one; the held steps are lit outside it, and the sampling goes on. In the default
+    // frame the light is paid on about one pass in twenty, and the trace went from 223 to 197 ms
+    // at 640x360. The same sums in the same order, so the picture is unchanged.
+    bool held = false;
+    vec3 held_world = vec3(0.0);
+    float held_h = 0.0, held_tau = 0.0, held_absorb = 1.0, held_front = 0.0, held_opacity = 0.0;
+    bool marching = true;
+    while (marching) {
+      // While every lane of the group is in empty space, a loop of cheap samples alone (the
+      // weather and the base shape; the same samples the loop below would take): the full loop
+      // would run its detail fetch and its bookkeeping for none of them (197 -> 186 ms).   [7.4]
+      for (;;) {
+        if (!subgroupAll(cone < 0 && !in_cloud)) break;
+        if (!(t < span.y && guard-- > 0)) {
+          marching = false;
+          break;
+        }
+        ++n_passes;
+        ++n_steps;
         ++n_cheap;
-        if (base <= 0.0) {
+        vec3 world = origin + dir * t;
+        if (base_at(locate(world), 0.0) <= 0.0) {
           t += 2.0 * dt;
+        } else {
+          in_cloud = true;
+          empty_run = 0;
+          t = max(t - dt, span.x);
+        }
+      }
+      for (;;) {
+        // With cheap lighting a lit step ends on its cone's last pass; without it every step is
+        // lit on its own pass.
+        bool ending = !enabled(NIMBUS_OPT_CHEAP_LIGHTING) || cone == k_cone_count - 1;
+        if (subgroupAny(held && ending) || subgroupAll(cone < 0 && !in_cloud)) break;
+        bool stepping = cone < 0;
+        if (stepping && !(t < span.y && guard-- > 0)) {
+          marching = false;
+          break;
+        }
+        ++n_passes;
+        if (stepping) ++n_steps;
+        vec3 world = stepping ? origin + dir * t : cone_point(lit_world, cone);
+        float lod = stepping ? 0.0 : cone_lod(cone);
+        Point s = locate(world);
+        // One base fetch serves both the cheap sample and the full one (same point, same mip).
+        float base = base_at(s, lod);
+        if (stepping && !in_cloud) {
+          // Empty-space skipping: cheap samples at double the step until one finds cloud, then
+          // step back one step and sample fully from there.   [7.4]
+          ++n_cheap;
+          if (base <= 0.0) {
+            t += 2.0 * dt;
+            continue;
+          }
+          in_cloud = true;
+          empty_run = 0;
+          t = max(t - dt, span.x);
           continue;
         }
-        in_cloud = true;
-        empty_run = 0;
-        t = max(t - dt, span.x);
-        continue;
-      }
-      float density = density_from_base(s, base, lod);
-      if (stepping) {
-        lit_world = world;
-        lit_h = s.h;
-        lit_density = density;
-        // Precipitation absorbs more: rain clouds are darker.   [5.6]
-        lit_absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
-        lit_depth = 0.0;
-        // Cheap lighting: no cone where the step found no cloud.   [7.3]
-        if (enabled(NIMBUS_OPT_CHEAP_LIGHTING) && density > 0.0) {
-          cone = 0;
-          continue;
+        float density = density_from_base(s, base, lod);
+        if (stepping) {
+          lit_world = world;
+          lit_h = s.h;
+          lit_density = density;
+          // Precipitation absorbs more: rain clouds are darker.   [5.6]
+          lit_absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
+          lit_depth = 0.0;
+          // Cheap lighting: no cone where the step found no cloud.   [7.3]
+          if (enabled(NIMBUS_OPT_CHEAP_LIGHTING) && density > 0.0) {
+            cone = 0;
+            continue;
+          }
+          // Without it every step is lit and the lanes march their cones in lock-step: the cone
+          // inline, so that a step takes one pass (the same samples and sums as the cone
+          // passes).
+          if (!enabled(NIMBUS_OPT_CHEAP_LIGHTING)) {
+            for (int i = 0; i < k_cone_count; ++i) lit_depth += cone_sample(world, i);
+            lit_depth += far_light_depth(world, s.h);
+          }
+        } else {
+          ++n_light;
+          lit_depth += density * cone_length(cone);
+          if (++cone < k_cone_count) continue;
+          cone = -1;
+          lit_depth += far_light_depth(lit_world, lit_h);
         }
-        // Without it every step is lit and the lanes march their cones in lock-step: the cone
-        // inline, so that the lighting below runs once a step rather than once a cone sample
-        // (the same samples and sums as the cone passes).
-        if (!enabled(NIMBUS_OPT_CHEAP_LIGHTING)) {
-          for (int i = 0; i < k_cone_count; ++i) lit_depth += cone_sample(world, i);
-          lit_depth += far_light_depth(world, s.h);
+        // The step at t is sampled and its cone summed: hold it for its light.
+        if (lit_density > 0.0) {
+          empty_run = 0;
+          float tau_light = lit_depth * sigma * lit_absorb;
+          float step_transmittance = exp(-sigma * lit_density * dt);
+          held = true;
+          held_world = lit_world;
+          held_h = lit_h;
+          held_tau = tau_light;
+          held_absorb = lit_absorb;
+          held_front = transmittance;
+          held_opacity = 1.0 - step_transmittance;
+          depth_sum += transmittance * (1.0 - step_transmittance) * t;
+          depth_weight += transmittance * (1.0 - step_transmittance);
+          transmittance *= step_transmittance;
+          debug_density += lit_density * dt;
+          debug_light = max(debug_light, tau_light);
+          if (transmittance < 0.01 && enabled(NIMBUS_OPT_EARLY_TERMINATION)) {
+            marching = false;
+            break;
+          }
+        } else if (enabled(NIMBUS_OPT_EMPTY_SPACE_SKIPPING) && ++empty_run >= 4) {
+          in_cloud = false;
         }
-      } else {
-        ++n_light;
-        lit_depth += density * cone_length(cone);
-        if (++cone < k_cone_count) continue;
-        cone = -1;
-        lit_depth += far_light_depth(lit_world, lit_h);
+        t += dt;
       }
-      // The step at t is sampled and its cone summed: light it.
-      float tau_light = lit_depth * sigma * lit_absorb;
-      if (lit_density > 0.0) {
-        empty_run = 0;
-        float sigma_t = sigma * lit_density;
-        float energy = scattered_energy(tau_light, cos_theta, phase);
-        // Bases get less in-scattered light than tops (Schneider 2017's height term).
-        float vertical = pow(saturate(remap(lit_h, 0.07, 0.24, 0.25, 1.0)), 0.8);
-        if (k_flat_bases) vertical = 1.0;
-        vec3 ambient = ambient_at(ambient_bottom, ambient_top, lit_h, sunlight) * sky_visibility(tau_light);
-        vec3 radiance = (sun_at(lit_world, sunlight) * energy * vertical + ambient) / lit_absorb;
-        if (flash) radiance += flash_light(lit_world, dir, gates) / lit_absorb;
-        float step_transmittance = exp(-sigma_t * dt);
-        color += transmittance * radiance * (1.0 - step_transmittance);
-        depth_sum += transmittance * (1.0 - step_transmittance) * t;
-        depth_weight += transmittance * (1.0 - step_transmittance);
-        transmittance *= step_transmittance;
-        debug_density += lit_density * dt;
-        debug_light = max(debug_light, tau_light);
-        if (transmittance < 0.01 && enabled(NIMBUS_OPT_EARLY_TERMINATION)) break;
-      } else if (enabled(NIMBUS_OPT_EMPTY_SPACE_SKIPPING) && ++empty_run >= 4) {
-        in_cloud = false;
+      if (held) {
+        vec3 radiance = step_radiance(held_world, held_h, held_tau, held_absorb, dir, cos_theta,
+                                      phase, sunlight, ambient_bottom, ambient_top, flash, gates);
+        color += held_front * radiance * held_opacity;
+        held = false;
       }
-      t += dt;
     }
   }
 
