@@ -23,7 +23,7 @@ inline ImageHandle add_aerial_perspective_pass(RenderGraph& graph, BufferHandle 
                                                 .format = VK_FORMAT_R32G32B32A32_SFLOAT});
   graph.add_pass("aerial perspective")
       .shader("atmosphere_aerial")
-      .storage_read(frame_params)
+      .uniform_read(frame_params)
       .sampled_read(luts.transmittance)
       .sampled_read(luts.multiscatter)
       .storage_write(aerial)

@@ -24,7 +24,7 @@ inline ImageHandle add_cloud_shadow_pass(RenderGraph& graph, BufferHandle frame_
   ImageHandle map = graph.create_image("cloud shadow map", desc);
   graph.add_pass("cloud shadow map")
       .shader("cloud_shadow")
-      .storage_read(frame_params)
+      .uniform_read(frame_params)
       .sampled_read(textures.base, SamplerKind::LinearRepeat)
       .sampled_read(textures.detail, SamplerKind::LinearRepeat)
       .sampled_read(textures.noise2d, SamplerKind::LinearRepeat)

@@ -30,7 +30,7 @@ inline ImageHandle add_god_rays_pass(RenderGraph& graph, BufferHandle frame_para
   ImageHandle rays = graph.create_image("god rays", desc);
   graph.add_pass("god rays")
       .shader("god_rays")
-      .storage_read(frame_params)
+      .uniform_read(frame_params)
       .sampled_read(luts.transmittance)
       .sampled_read(sky_irradiance)
       .sampled_read(cloud_shadow_map)

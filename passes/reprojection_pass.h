@@ -23,7 +23,7 @@ inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_
       .shader("reproject")
       .specialise(0, block)
       .specialise(1, lightning ? 1u : 0u)
-      .storage_read(frame_params)
+      .uniform_read(frame_params)
       .sampled_read(trace.clouds)
       .sampled_read(trace.depth)
       .history_read(history)

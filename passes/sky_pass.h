@@ -34,7 +34,7 @@ inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
       "sky", {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   PassBuilder pass = graph.add_pass("sky");
   pass.shader(sky_shader(variant))
-      .storage_read(frame_params)
+      .uniform_read(frame_params)
       .storage_write(sky)
       .sampled_read(sky_view)
       .sampled_read(luts.transmittance)

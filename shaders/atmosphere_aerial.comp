@@ -8,7 +8,7 @@
 #include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
-layout(std430, set = 0, binding = 0) readonly buffer Frame { FrameParams f; };
+#include "shared/frame_uniform.glsl"
 layout(set = 0, binding = 1) uniform sampler2D transmittance_lut;
 layout(set = 0, binding = 2) uniform sampler2D multiscatter_lut;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image3D aerial_out;

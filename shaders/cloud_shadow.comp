@@ -4,10 +4,11 @@
 // bottom there, from the density the trace marches (shared/cloud_density.glsl). Per frame; the
 // ground, the aerial perspective and the god rays read it. Its samples are not in the trace's
 // counters (those measure the march).
+#extension GL_KHR_shader_subgroup_vote : require
 #include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
-layout(std430, set = 0, binding = 0) readonly buffer Frame { FrameParams f; };
+#include "shared/frame_uniform.glsl"
 layout(set = 0, binding = 1) uniform sampler3D base_noise;
 layout(set = 0, binding = 2) uniform sampler3D detail_noise;
 layout(set = 0, binding = 3) uniform sampler2D noise_2d;
@@ -35,11 +36,24 @@ void main() {
       float length_m = cloud_shadow_march_m();
       float dt = length_m / float(k_shadow_steps);
       float depth = 0.0;
-      for (int i = 0; i < k_shadow_steps; ++i) {
-        Point s = locate(start + sun * (float(i) + 0.5) * dt);
-        // One mip coarser than the trace: the map's texels are far larger than its steps.
-        float density = density_at(s, 1.0);
+      // Steps where no lane of the group finds a base shape add nothing, and are passed over by
+      // a loop of base samples alone: lavapipe runs every block of a loop body on every pass,
+      // whatever its lanes' branches say, so only a loop's trip count saves the detail fetch.
+      // The same sums in the same order as sampling every step in full.
+      int i = 0;
+      for (;;) {
+        Point s;
+        float base = 0.0;
+        for (; i < k_shadow_steps; ++i) {
+          s = locate(start + sun * (float(i) + 0.5) * dt);
+          // One mip coarser than the trace: the map's texels are far larger than its steps.
+          base = base_at(s, 1.0);
+          if (!subgroupAll(base <= 0.0)) break;
+        }
+        if (i >= k_shadow_steps) break;
+        float density = density_from_base(s, base, 1.0);
         depth += density * (1.0 + s.weather.g * f.light.precipitation_absorption) * dt;
+        ++i;
       }
       through = exp(-depth * f.clouds.extinction_per_m);
     }

@@ -9,7 +9,7 @@
 #include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
-layout(std430, set = 0, binding = 0) readonly buffer Frame { FrameParams f; };
+#include "shared/frame_uniform.glsl"
 layout(set = 0, binding = 1) uniform sampler2D transmittance_lut;
 layout(set = 0, binding = 2) uniform sampler2D sky_irradiance;  // 2 x 1: the frame's exposure
 layout(set = 0, binding = 3) uniform sampler2D cloud_shadow_map;

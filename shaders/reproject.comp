@@ -18,12 +18,7 @@
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
 layout(constant_id = 0) const uint k_block = 2u;         // temporal.block, 2 or 4 (trace_scale)
 layout(constant_id = 1) const bool k_lightning = false;  // lightning.enabled
-// The frame's parameters come as a storage buffer, not a uniform buffer, on purpose: lavapipe
-// (Mesa 22.3) specialises a shader on uniform-buffer values it finds in control flow ("uniform
-// inlining") and, for this shader, compiled a fresh copy at every frame's bind and never freed
-// it (~300 KiB of resident memory a frame). It does not look into storage buffers. The layout is
-// the same: FrameParams is made of 16-byte rows (gpu_params.h), where std140 and std430 agree.
-layout(std430, set = 0, binding = 0) readonly buffer Frame { FrameParams f; };
+#include "shared/frame_uniform.glsl"
 layout(set = 0, binding = 1) uniform sampler2D current;        // 1/s resolution
 layout(set = 0, binding = 2) uniform sampler2D current_depth;  // 1/s resolution
 layout(set = 0, binding = 3) uniform sampler2D history;        // previous frame, full resolution

@@ -48,6 +48,7 @@ struct Module {
   std::map<uint32_t, std::vector<uint32_t>> struct_members;  // struct id -> member type ids
   std::map<uint32_t, std::map<uint32_t, uint32_t>> offsets;  // struct id -> member -> offset
   std::map<uint32_t, uint32_t> pointee;                      // pointer type id -> type id
+  std::map<uint32_t, uint32_t> element;                      // array type id -> element type id
   std::map<uint32_t, uint32_t> variable_type;                // variable id -> pointer type id
   std::map<uint32_t, uint32_t> set, binding;                 // id -> decoration value
 };
@@ -58,6 +59,7 @@ Module parse(std::span<const uint32_t> words) {
     const uint32_t count = words[i] >> 16, op = words[i] & 0xffff;
     const uint32_t* w = &words[i];
     if (op == 30) m.struct_members[w[1]] = std::vector<uint32_t>(w + 2, w + count);  // TypeStruct
+    if (op == 28) m.element[w[1]] = w[2];                                            // TypeArray
     if (op == 32) m.pointee[w[1]] = w[3];                                            // TypePointer
     if (op == 59) m.variable_type[w[2]] = w[1];                                      // Variable
     if (op == 71 && w[2] == 34) m.set[w[1]] = w[3];            // Decorate DescriptorSet
@@ -90,12 +92,15 @@ TEST_P(FrameParamsLayout, SpirvOffsetsAreTheAssertedOnes) {
   ASSERT_GT(spirv.size(), 5u) << GetParam();
   const Module m = parse(spirv);
   const Asserted a = read_header();
-  // uniform Frame { FrameParams f; } at set 0, binding 0.
+  // uniform Frame { FrameParams f; } at set 0, binding 0, or { FrameParams frame_params[1]; }
+  // (shared/frame_uniform.glsl).
   uint32_t frame_params = 0;
   for (auto [variable, pointer] : m.variable_type)
     if (m.set.count(variable) && m.set.at(variable) == 0 && m.binding.count(variable) &&
-        m.binding.at(variable) == 0)
-      frame_params = m.struct_members.at(m.pointee.at(pointer)).at(0);
+        m.binding.at(variable) == 0) {
+      const uint32_t member = m.struct_members.at(m.pointee.at(pointer)).at(0);
+      frame_params = m.element.count(member) ? m.element.at(member) : member;
+    }
   ASSERT_NE(frame_params, 0u) << "no uniform block at set 0, binding 0";
 
   EXPECT_EQ(member_offsets(m, frame_params), a.offsets.at("FrameParams"));

@@ -245,10 +245,10 @@ TEST(ShaderBindings, AWrongDescriptorTypeIsNamed) {
   ImageHandle noise = graph.import_image("noise 2d", noise_2d_desc(), Access::SampledRead);
   ImageHandle sky =
       graph.create_image("sky", {.width = 8, .height = 8, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
-  graph.add_pass("sky").shader("sky").uniform_read(params).sampled_read(noise).storage_write(sky);
+  graph.add_pass("sky").shader("sky").storage_read(params).sampled_read(noise).storage_write(sky);
   EXPECT_EQ(check_error(graph, &shaders::reflection),
-            "pass 'sky': binding 0 is declared as uniform buffer ('frame params', uniform-read) "
-            "but shader 'sky' has a storage buffer there");
+            "pass 'sky': binding 0 is declared as storage buffer ('frame params', storage-read) "
+            "but shader 'sky' has a uniform buffer there");
 }
 
 TEST(ShaderBindings, AnUndeclaredShaderBindingIsNamed) {
