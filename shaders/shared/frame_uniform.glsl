@@ -1,7 +1,8 @@
 // The frame's parameters (FrameParams, gpu_params.h) as `f`: the uniform buffer at set 0,
 // binding 0 (the pass declares it with uniform_read).
 //
-// Every pass that reads the frame's parameters and dispatches one group deep includes this.
+// Included by the cloud trace, the sky, the reprojection, the cloud shadow map, the god rays and
+// the aerial perspective (a few small per-frame passes still declare the block plainly).
 // A uniform buffer, not a storage buffer: lavapipe (Mesa 22.3) reads a uniform at an offset
 // that is the same for every lane once for all 8 of them, and a storage buffer's value lane by
 // lane. The sky, the reprojection and the cloud shadow map took 2.2-2.4x as long reading a
