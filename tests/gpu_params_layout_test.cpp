@@ -120,6 +120,7 @@ TEST_P(FrameParamsLayout, SpirvOffsetsAreTheAssertedOnes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shaders, FrameParamsLayout,
-                         ::testing::Values("clouds", "sky", "reproject", "god_rays"));
+                         ::testing::Values("clouds", "sky", "reproject", "god_rays", "cloud_shadow",
+                                           "atmosphere_aerial"));
 
 }  // namespace

@@ -77,6 +77,17 @@ std::string unsuitable_reason(VkPhysicalDevice device) {
   vkGetPhysicalDeviceFeatures2(device, &f2);
   if (!f13.synchronization2) return "it lacks synchronization2";
   if (!f13.maintenance4) return "it lacks maintenance4";
+  // The cloud trace and the cloud shadow map sum their counters and steer their loops by
+  // subgroup (shaders/shared/cloud_trace.glsl, cloud_shadow.comp).
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+  vkGetPhysicalDeviceProperties2(device, &props2);
+  const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_BASIC_BIT |
+                                        VK_SUBGROUP_FEATURE_VOTE_BIT |
+                                        VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+      (subgroup.supportedOperations & needed) != needed)
+    return "it lacks subgroup vote and arithmetic operations in compute shaders";
   return {};
 }
 
