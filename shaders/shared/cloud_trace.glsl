@@ -181,6 +181,19 @@ vec3 step_radiance(vec3 world, float h, float tau_light, float absorb, vec3 dir,
   return radiance;
 }
 
+// Empty-space skipping: a cheap sample (the base shape `base` at t) at double the step until
+// one finds cloud, then a step back and full samples from there.   [7.4]
+void empty_space_step(float base, float dt, float span_start, inout float t, inout bool in_cloud,
+                      inout int empty_run) {
+  if (base <= 0.0) {
+    t += 2.0 * dt;
+  } else {
+    in_cloud = true;
+    empty_run = 0;
+    t = max(t - dt, span_start);
+  }
+}
+
 // Passes through the march loop (CloudCounters.passes).
 uint n_passes = 0u;
 
@@ -227,8 +240,8 @@ void main() {
     vec4 gates = flash ? bolt_gates() : vec4(0.0);
 
     // The march and each lit step's light cone share one sampling loop that takes one density
-    // sample per pass (empty space aside, which has a loop of its own below): with `cone` < 0 the next step along the ray, else cone sample `cone` of the step held
-    // in the lit_* values. lavapipe runs a loop's whole body for its 8 lanes while any lane is
+    // sample per pass (empty space aside, which has a loop of its own below): with `cone` < 0
+    // the next step along the ray, else cone sample `cone` of the step held in the lit_* values. lavapipe runs a loop's whole body for its 8 lanes while any lane is
     // still in it, so a step with its cone inside cost eight samples wherever one lane of eight
     // needed them (and on every cheap, empty-space step); here the group pays one sample a pass,
     // the lanes in cloud taking more passes. The same samples, in the same order, as a step
@@ -263,14 +276,8 @@ void main() {
         ++n_passes;
         ++n_steps;
         ++n_cheap;
-        vec3 world = origin + dir * t;
-        if (base_at(locate(world), 0.0) <= 0.0) {
-          t += 2.0 * dt;
-        } else {
-          in_cloud = true;
-          empty_run = 0;
-          t = max(t - dt, span.x);
-        }
+        empty_space_step(base_at(locate(origin + dir * t), 0.0), dt, span.x, t, in_cloud,
+                         empty_run);
       }
       for (;;) {
         // With cheap lighting a lit step ends on its cone's last pass; without it every step is
@@ -290,16 +297,8 @@ void main() {
         // One base fetch serves both the cheap sample and the full one (same point, same mip).
         float base = base_at(s, lod);
         if (stepping && !in_cloud) {
-          // Empty-space skipping: cheap samples at double the step until one finds cloud, then
-          // step back one step and sample fully from there.   [7.4]
           ++n_cheap;
-          if (base <= 0.0) {
-            t += 2.0 * dt;
-            continue;
-          }
-          in_cloud = true;
-          empty_run = 0;
-          t = max(t - dt, span.x);
+          empty_space_step(base, dt, span.x, t, in_cloud, empty_run);
           continue;
         }
         float density = density_from_base(s, base, lod);
