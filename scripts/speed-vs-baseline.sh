@@ -11,7 +11,8 @@
 #    baseline / new of the frame, and its median.
 # 2. Quality: for every shipped scene (scenes/*.json) at QUALITY_SIZE, a converged reference
 #    rendered by the NEW build (full resolution, --no-temporal, every optimise.* switch off as
-#    `nimbus scene-keys` lists them, STEPS_FACTOR x the default march steps, REF_FRAMES jittered
+#    `nimbus scene-keys` lists them, STEPS_FACTOR x the default march steps but at least
+#    REF_MIN_STEPS-REF_MAX_STEPS, REF_FRAMES jittered
 #    frames averaged), then each build's default frame (`render --out x.exr`, 8 frames) and its
 #    PSNR against the reference by the NEW build's `nimbus compare` (linear RGB, peak: the
 #    reference's largest value). Only the reference uses scene keys, so a baseline that lacks
@@ -21,7 +22,8 @@
 # replaced only when the run completes), and the GPU-time table as a bar chart beside it
 # (speed.svg). Settings (environment):
 #   ROUNDS=3  RESOLUTIONS="640x360 1280x720 1920x1080"  QUALITY_SIZE=320x180
-#   REF_FRAMES=16  STEPS_FACTOR=4  SCENES="all shipped"  SKIP_SPEED=0  SKIP_QUALITY=0
+#   REF_FRAMES=16  STEPS_FACTOR=4  REF_MIN_STEPS=192  REF_MAX_STEPS=512
+#   SCENES="all shipped"  SKIP_SPEED=0  SKIP_QUALITY=0
 #   SKIP_GPU_TIMES=0 (1: only the CPU-time table of step 1)
 # Step 1 also measures the CPU time per frame of each build's `render` process (see cpu_ms),
 # the steadier figure on a shared CPU.
@@ -51,12 +53,14 @@ RESOLUTIONS=${RESOLUTIONS:-640x360 1280x720 1920x1080}
 QUALITY_SIZE=${QUALITY_SIZE:-320x180}
 REF_FRAMES=${REF_FRAMES:-16}
 STEPS_FACTOR=${STEPS_FACTOR:-4}
+REF_MIN_STEPS=${REF_MIN_STEPS:-192}
+REF_MAX_STEPS=${REF_MAX_STEPS:-512}
 SCENES=${SCENES:-$(for f in "$repo"/scenes/*.json; do basename "$f" .json; done)}
 SKIP_SPEED=${SKIP_SPEED:-0}
 SKIP_QUALITY=${SKIP_QUALITY:-0}
 SPEED_OUT=${SPEED_OUT:-$repo/docs/bench/speed.md}
-for n in "$ROUNDS" "$REF_FRAMES" "$STEPS_FACTOR"; do
-  case $n in '' | *[!0-9]* | 0) echo "speed-vs-baseline: ROUNDS, REF_FRAMES and STEPS_FACTOR must be whole numbers >= 1" >&2; exit 2 ;; esac
+for n in "$ROUNDS" "$REF_FRAMES" "$STEPS_FACTOR" "$REF_MIN_STEPS" "$REF_MAX_STEPS"; do
+  case $n in '' | *[!0-9]* | 0) echo "speed-vs-baseline: ROUNDS, REF_FRAMES, STEPS_FACTOR, REF_MIN_STEPS and REF_MAX_STEPS must be whole numbers >= 1" >&2; exit 2 ;; esac
 done
 if [ ! -d "$(dirname "$SPEED_OUT")" ]; then
   echo "speed-vs-baseline: folder of SPEED_OUT '$SPEED_OUT' does not exist" >&2
@@ -171,17 +175,23 @@ if [ "$SKIP_QUALITY" = 0 ]; then
   keys=$("$new" scene-keys)
   default_of() { awk -F'|' -v k="\`$1\`" '{ gsub(/ /, "", $2) } $2 == k { gsub(/ /, "", $5); print $5 }' <<<"$keys"; }
   min_steps=$(default_of march.min_steps); max_steps=$(default_of march.max_steps)
+  # STEPS_FACTOR x the new build's default steps, but never fewer than REF_MIN_STEPS and
+  # REF_MAX_STEPS (default 192 and 512: 4 x 50b4465's 48 and 128), so that a build whose default
+  # takes fewer steps is not judged against a less converged reference.
+  ref_min=$((min_steps * STEPS_FACTOR)); ref_max=$((max_steps * STEPS_FACTOR))
+  [ "$ref_min" -ge "$REF_MIN_STEPS" ] || ref_min=$REF_MIN_STEPS
+  [ "$ref_max" -ge "$REF_MAX_STEPS" ] || ref_max=$REF_MAX_STEPS
   ref_sets=()
   switches=""
   for key in $(awk -F'|' '{ gsub(/[ `]/, "", $2) } $2 ~ /^optimise\./ { print $2 }' <<<"$keys"); do
     ref_sets+=(--set "$key=false")
     switches="$switches \`$key\`"
   done
-  ref_sets+=(--set "march.min_steps=$((min_steps * STEPS_FACTOR))" --set "march.max_steps=$((max_steps * STEPS_FACTOR))")
+  ref_sets+=(--set "march.min_steps=$ref_min" --set "march.max_steps=$ref_max")
   say "## Quality: PSNR against a converged reference, $QUALITY_SIZE"
   say ""
   say "Reference (new build): full resolution (\`--no-temporal\`), off:$switches; march steps"
-  say "$((min_steps * STEPS_FACTOR))-$((max_steps * STEPS_FACTOR)) ($STEPS_FACTOR x the default), $REF_FRAMES jittered frames averaged. Each build's"
+  say "$ref_min-$ref_max ($STEPS_FACTOR x the default of $min_steps-$max_steps, at least $REF_MIN_STEPS-$REF_MAX_STEPS), $REF_FRAMES jittered frames averaged. Each build's"
   say "default frame: \`render --scene S --width $qw --height $qh --out x.exr\` (8 frames). PSNR by the new build's"
   say "\`nimbus compare\` on linear RGB, peak the reference's largest value. Higher is better."
   say ""

@@ -28,6 +28,10 @@ layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D result;
 
 // The clip box where a flash changed the light (deviations of this frame's samples nearby).
 const float k_flash_clip_sigma = 0.5;
+// Motion (pixels per frame) under which a pixel's content counts as still, fading to moving at
+// the second: the history is clipped fully from there on. Sub-pixel wind drift of distant
+// clouds stays under the first at 320x180; a pan moves content by several pixels.
+const vec2 k_still_px = vec2(0.05, 0.25);
 
 // Where a world point appeared on the previous frame's screen, in uv; z < 0 when behind it.
 vec3 previous_uv(vec3 world) {
@@ -129,15 +133,22 @@ void main() {
       float motion = length((prev.xy - (vec2(pixel) + 0.5) / vec2(size)) * vec2(size));
       float gamma = mix(f.temporal.clip_sigma, 1.0, saturate(motion * 0.5));
       float fresh = saturate(motion * 0.25);
+      // Still content (moved under k_still_px) keeps its history unclipped: the box of this
+      // frame's samples is made of other pixels, and it clips away what only this pixel sees (a
+      // thin sunlit edge between the traced rows, which a static view then never converges to:
+      // stratocumulus 38 dB against 51 without the clip, 320x180). Its own samples still join
+      // the running mean every block^2 frames, so slow changes of the light follow.
+      float still = 1.0 - smoothstep(k_still_px.x, k_still_px.y, motion);
       // Where a flash changed the light, the history is clipped tight to this frame's samples
       // and traced pixels take this frame's sample alone.
       if (k_lightning && lightning_changed_at(world)) {
         gamma = k_flash_clip_sigma;
         fresh = 1.0;
+        still = 0.0;
       }
       vec4 box_min = m1 - gamma * sigma - 0.002, box_max = m1 + gamma * sigma + 0.002;
-      vec4 past = clamp(k_block == 4u ? history_sharp(prev.xy) : textureLod(history, prev.xy, 0.0),
-                        box_min, box_max);
+      vec4 seen = k_block == 4u ? history_sharp(prev.xy) : textureLod(history, prev.xy, 0.0);
+      vec4 past = mix(clamp(seen, box_min, box_max), seen, still);
       // Where traced, this frame's sample joins the running mean (more of it as motion grows);
       // elsewhere the clipped history stands.
       outcome = traced ? mix(past, now, max(f.temporal.blend, fresh)) : past;

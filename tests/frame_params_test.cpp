@@ -2,6 +2,7 @@
 // sets exactly its flags, and the debug view names follow NIMBUS_DEBUG_VIEWS.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <string>
 #include <vector>
@@ -128,6 +129,25 @@ TEST(FrameParams, TemporalBlockVisitsEveryPixelOnceInBlockSquaredFrames) {
   gpu::FrameParams p = make_frame_params(off, 64, 32, 5, 0);
   EXPECT_EQ(p.temporal.trace_scale, 1u);
   EXPECT_EQ(p.temporal.trace_offset_x + p.temporal.trace_offset_y, 0u);
+}
+
+// A pixel's first 2^k ray-start offsets cover the step evenly (k/2^k apart, from 0): with the
+// default frame's two samples a pixel per block-2 pixel, 0 and 0.5, not 0.5 and 0.25.
+TEST(FrameParams, APixelsFirstJittersCoverTheStepEvenly) {
+  for (int block : {2, 4}) {
+    Scene s = scene_defaults();
+    s.temporal.block = float(block);
+    const uint32_t per_sample = uint32_t(block * block);
+    for (uint32_t count : {2u, 4u, 8u}) {
+      std::vector<float> offsets;
+      for (uint32_t k = 0; k < count; ++k)
+        offsets.push_back(make_frame_params(s, 64, 32, k * per_sample, 0).march.jitter);
+      std::sort(offsets.begin(), offsets.end());
+      for (uint32_t k = 0; k < count; ++k)
+        EXPECT_FLOAT_EQ(offsets[k], float(k) / float(count))
+            << "block " << block << ", sample " << k << " of " << count;
+    }
+  }
 }
 
 TEST(SwitchTable, EachSwitchSetsExactlyItsOwnFlag) {

@@ -218,7 +218,7 @@ TEST(SceneTable, TooltipGivesMeaningRangeUnitAndDefault) {
   EXPECT_EQ(tooltips["clouds.coverage"],
             "scales the weather map's coverage\nclouds.coverage: 0 – 2 x, default 1");
   EXPECT_EQ(tooltips["march.max_steps"],
-            "steps of the longest (horizon) rays\nmarch.max_steps: 8 – 1024, whole, default 128");
+            "steps of the longest (horizon) rays\nmarch.max_steps: 8 – 1024, whole, default 96");
   EXPECT_EQ(tooltips["march.jitter"],
             "Halton-jitter the ray start per frame\nmarch.jitter: true / false, default true");
 }

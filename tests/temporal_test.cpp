@@ -70,7 +70,11 @@ TEST_P(StaticView, ConvergesToTheFullResolutionReference) {
   auto diff = compare_rgba8(temporal, reference(scene, frames - 1, 32));
   std::printf("%s static, block %d, %u frames: PSNR %.1f dB against the converged reference\n",
               name.c_str(), block, frames, diff.psnr_db);
-  EXPECT_GE(diff.psnr_db, 35.0);
+  // Measured 51.4 / 50.4 dB (cumulus / bench-horizon) with block 2, 49.2 / 47.7 with block 4. When
+  // still pixels' history was clipped to the box of other pixels' samples (which loses what only
+  // the pixel sees: a thin sunlit edge between traced rows), they measured 45.2 / 42.7 and
+  // 38.8 / 36.1: the bound fails on that.
+  EXPECT_GE(diff.psnr_db, 46.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, StaticView,

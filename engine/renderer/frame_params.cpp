@@ -142,8 +142,11 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   // A pixel's new sample joins its running mean with weight 1 / (n + 1), never below the blend.
   p.temporal.blend = std::max(1.0f / float(samples_before + 1), scene.temporal.blend);
   p.temporal.clip_sigma = scene.temporal.clip_sigma;
-  // Ray-start offset within a step, per pixel sample: Halton (base 2) 0.5, 0.25, 0.75, ...
-  p.march.jitter = halton(static_cast<uint32_t>(samples_before % 1024) + 1, 2);
+  // Ray-start offset within a step, per pixel sample: Halton (base 2) from index 0, i.e. 0, 0.5,
+  // 0.25, 0.75, ..., so that any first 2^k samples of a pixel cover the step evenly (from index 1
+  // the first two, 0.5 and 0.25, left half the step unsampled: the 8-frame default frame, two
+  // samples per pixel with block 2, was 2-3 dB further from the converged reference).
+  p.march.jitter = halton(static_cast<uint32_t>(samples_before % 1024), 2);
 
   p.god_rays.strength = scene.god_rays.strength;
   p.god_rays.samples = scene.god_rays.samples;

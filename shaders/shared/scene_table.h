@@ -94,8 +94,8 @@
   X(light, cone_length_m, Number, "light cone length", "m", 50, 5000, 600, "length of the light cone toward the sun")
 
 #define NIMBUS_SCENE_KEYS_march(X) \
-  X(march, min_steps, Integer, "min steps", "", 4, 512, 48, "steps of the shortest (zenith) rays") \
-  X(march, max_steps, Integer, "max steps", "", 8, 1024, 128, "steps of the longest (horizon) rays") \
+  X(march, min_steps, Integer, "min steps", "", 4, 512, 36, "steps of the shortest (zenith) rays") \
+  X(march, max_steps, Integer, "max steps", "", 8, 1024, 96, "steps of the longest (horizon) rays") \
   X(march, max_distance_km, Number, "max distance", "km", 5, 400, 60, "rays stop marching after this distance") \
   X(march, jitter, Switch, "jitter", "on/off", 0, 1, true, "Halton-jitter the ray start per frame")
 
