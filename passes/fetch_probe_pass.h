@@ -12,12 +12,13 @@
 
 namespace nimbus {
 
-// Fetches each probe invocation makes: about as many as a cloud ray's march (48-128 steps).
+// Fetches each probe invocation makes: about as many as a cloud ray's march (36-96 steps).
 constexpr uint32_t k_fetch_probe_fetches = 64;
 
 // The probe's access pattern over a volume of `volume_texels` a side, `width` x `height`
 // invocations. Coherent walks step 0.7 texel per fetch and lie 0.25 texel apart: with the
-// default scene, a 40-degree ray crosses the 3 km layer (4.7 km) in about 60 steps of 80 m, a
+// default scene as it was when the walk was chosen (48-128 steps; 36-96 now, ~105 m, ~1 texel a
+// step), a 40-degree ray crosses the 3 km layer (4.7 km) in about 60 steps of 80 m, a
 // base-noise texel is 14 km / 128 = 109 m, and neighbouring pixels' rays at 320x180 (0.33
 // degrees apart) are about 30 m apart 5 km out. Random: every fetch anywhere in the tile.
 // `lod`: the mip level read (the light cone reads levels 0.5 to 3).

@@ -62,6 +62,10 @@ SPEED_OUT=${SPEED_OUT:-$repo/docs/bench/speed.md}
 for n in "$ROUNDS" "$REF_FRAMES" "$STEPS_FACTOR" "$REF_MIN_STEPS" "$REF_MAX_STEPS"; do
   case $n in '' | *[!0-9]* | 0) echo "speed-vs-baseline: ROUNDS, REF_FRAMES, STEPS_FACTOR, REF_MIN_STEPS and REF_MAX_STEPS must be whole numbers >= 1" >&2; exit 2 ;; esac
 done
+if [ "$REF_MIN_STEPS" -gt 512 ] || [ "$REF_MAX_STEPS" -gt 1024 ] || [ "$REF_MIN_STEPS" -gt "$REF_MAX_STEPS" ]; then
+  echo "speed-vs-baseline: need REF_MIN_STEPS <= 512, REF_MAX_STEPS <= 1024 and REF_MIN_STEPS <= REF_MAX_STEPS (march.* ranges)" >&2
+  exit 2
+fi
 if [ ! -d "$(dirname "$SPEED_OUT")" ]; then
   echo "speed-vs-baseline: folder of SPEED_OUT '$SPEED_OUT' does not exist" >&2
   exit 2
@@ -175,6 +179,11 @@ if [ "$SKIP_QUALITY" = 0 ]; then
   keys=$("$new" scene-keys)
   default_of() { awk -F'|' -v k="\`$1\`" '{ gsub(/ /, "", $2) } $2 == k { gsub(/ /, "", $5); print $5 }' <<<"$keys"; }
   min_steps=$(default_of march.min_steps); max_steps=$(default_of march.max_steps)
+  for n in "$min_steps" "$max_steps"; do
+    case $n in '' | *[!0-9]*)
+      echo "speed-vs-baseline: cannot read the default march steps from '$new scene-keys'" >&2; exit 1 ;;
+    esac
+  done
   # STEPS_FACTOR x the new build's default steps, but never fewer than REF_MIN_STEPS and
   # REF_MAX_STEPS (default 192 and 512: 4 x 50b4465's 48 and 128), so that a build whose default
   # takes fewer steps is not judged against a less converged reference.

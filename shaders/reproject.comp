@@ -29,8 +29,9 @@ layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D result;
 // The clip box where a flash changed the light (deviations of this frame's samples nearby).
 const float k_flash_clip_sigma = 0.5;
 // Motion (pixels per frame) under which a pixel's content counts as still, fading to moving at
-// the second: the history is clipped fully from there on. Sub-pixel wind drift of distant
-// clouds stays under the first at 320x180; a pan moves content by several pixels.
+// the second: the history is clipped fully from there on. The default wind (10 m/s, 30 frames a
+// second) moves clouds a few km away ~0.01-0.05 px a frame at 320x180 and 4x that at 1280x720,
+// so near clouds at high resolution are clipped as before; a pan moves content several pixels.
 const vec2 k_still_px = vec2(0.05, 0.25);
 
 // Where a world point appeared on the previous frame's screen, in uv; z < 0 when behind it.
@@ -133,24 +134,27 @@ void main() {
       float motion = length((prev.xy - (vec2(pixel) + 0.5) / vec2(size)) * vec2(size));
       float gamma = mix(f.temporal.clip_sigma, 1.0, saturate(motion * 0.5));
       float fresh = saturate(motion * 0.25);
-      // Still content (moved under k_still_px) keeps its history unclipped: the box of this
+      // Still content (moved under k_still_px) keeps its history unclipped while the picture
+      // changes by motion alone (f.temporal.still_history: not while the sun, the camera's
+      // position, the weather over time or a flash changes it, link_previous()): the box of this
       // frame's samples is made of other pixels, and it clips away what only this pixel sees (a
       // thin sunlit edge between the traced rows, which a static view then never converges to:
-      // stratocumulus 38 dB against 51 without the clip, 320x180). Its own samples still join
-      // the running mean every block^2 frames, so slow changes of the light follow.
-      float still = 1.0 - smoothstep(k_still_px.x, k_still_px.y, motion);
+      // stratocumulus 37.9 dB against 50.6 without the clip, 320x180).
+      float still = f.temporal.still_history * (1.0 - smoothstep(k_still_px.x, k_still_px.y, motion));
       // Where a flash changed the light, the history is clipped tight to this frame's samples
       // and traced pixels take this frame's sample alone.
       if (k_lightning && lightning_changed_at(world)) {
         gamma = k_flash_clip_sigma;
         fresh = 1.0;
-        still = 0.0;
       }
-      vec4 box_min = m1 - gamma * sigma - 0.002, box_max = m1 + gamma * sigma + 0.002;
-      vec4 seen = k_block == 4u ? history_sharp(prev.xy) : textureLod(history, prev.xy, 0.0);
-      vec4 past = mix(clamp(seen, box_min, box_max), seen, still);
+      // The box, widened for still pixels to the range a history can hold (never negative, alpha
+      // at most 1, half-float's largest): block 4's Catmull-Rom can ring below 0 at an edge.
+      vec4 box_min = mix(m1 - gamma * sigma - 0.002, vec4(0.0), still);
+      vec4 box_max = mix(m1 + gamma * sigma + 0.002, vec4(vec3(65504.0), 1.0), still);
+      vec4 past = clamp(k_block == 4u ? history_sharp(prev.xy) : textureLod(history, prev.xy, 0.0),
+                        box_min, box_max);
       // Where traced, this frame's sample joins the running mean (more of it as motion grows);
-      // elsewhere the clipped history stands.
+      // elsewhere the (clipped) history stands.
       outcome = traced ? mix(past, now, max(f.temporal.blend, fresh)) : past;
     }
   }

@@ -131,8 +131,8 @@ TEST(FrameParams, TemporalBlockVisitsEveryPixelOnceInBlockSquaredFrames) {
   EXPECT_EQ(p.temporal.trace_offset_x + p.temporal.trace_offset_y, 0u);
 }
 
-// A pixel's first 2^k ray-start offsets cover the step evenly (k/2^k apart, from 0): with the
-// default frame's two samples a pixel per block-2 pixel, 0 and 0.5, not 0.5 and 0.25.
+// A pixel's first n = 2, 4, 8 ray-start offsets cover the step evenly (1/n apart, from 0): the
+// default frame's two samples of a pixel (block 2, 8 frames) are 0 and 0.5, not 0.5 and 0.25.
 TEST(FrameParams, APixelsFirstJittersCoverTheStepEvenly) {
   for (int block : {2, 4}) {
     Scene s = scene_defaults();

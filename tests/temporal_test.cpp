@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <tuple>
 
@@ -91,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(Blocks, Block, ::testing::Values(2, 4), block_name);
 
 // `min_psnr`: 30 dB for block 2. Block 4 (not the default) reconstructs fast motion less well:
 // each pixel is refreshed once in 16 frames and the clip box spans 12 pixels; its bounds are what
-// it measured less ~0.5 dB (docs/benchmarks.md, "temporal.block").
+// it first measured less ~0.5 dB (docs/benchmarks.md, "temporal.block"), kept since.
 void expect_tracks_moving_camera(const Scene& scene, const char* what, double min_psnr = 30.0) {
   // Warm-up: until every pixel has been traced once (4 frames with block 2, 16 with block 4).
   const uint32_t warm_up = uint32_t(scene.temporal.block * scene.temporal.block),
@@ -111,7 +112,7 @@ TEST_P(Block, PanStaysCloseToEachFramesReference) {
   ValidationGuard guard;
   Scene scene = with_block(embedded_scene("cumulus"), GetParam());
   scene.path.yaw_dps = 90;  // 3 degrees a frame at 30 frames per second
-  // Block 4 measured 29.1 dB at worst over frames 16-23 (block 2: 34.6 over frames 4-11).
+  // Block 4 measures 31.9 dB at worst over frames 16-23 (block 2: 37.9 over frames 4-11).
   expect_tracks_moving_camera(scene, "pan 3 deg/frame", GetParam() == 4 ? 28.5 : 30.0);
 }
 
@@ -119,7 +120,7 @@ TEST_P(Block, ForwardFlightStaysCloseToEachFramesReference) {
   ValidationGuard guard;
   Scene scene = with_block(embedded_scene("bench-horizon"), GetParam());
   scene.path.forward_mps = 1500;  // 50 m a frame (Mach 4.5: far faster than any aircraft)
-  // Block 4 measured 27.5 dB at worst over frames 16-23 (block 2: 32.1 over frames 4-11).
+  // Block 4 measures 31.9 dB at worst over frames 16-23 (block 2: 37.5 over frames 4-11).
   expect_tracks_moving_camera(scene, "forward 50 m/frame", GetParam() == 4 ? 27.0 : 30.0);
 }
 
@@ -153,9 +154,34 @@ TEST_P(Block, WindMovingCloudEdgesLeaveNoTrail) {
   std::printf("wind 150 m/frame, block %d: %zu clear-sky pixels, %.2f%% show a trail\n", GetParam(),
               clear_pixels, 100.0 * fraction);
   ASSERT_GT(clear_pixels, size_t(W * H / 10)) << "the test view needs clear sky";
-  // Block 2: 0.25% measured; block 4: 1.28% (its clip box spans 12 pixels, so an edge that moved
+  // Block 2: 0.12% measured; block 4: 1.15% (its clip box spans 12 pixels, so an edge that moved
   // keeps some of its old colour near it).
   EXPECT_LT(fraction, GetParam() == 4 ? 0.02 : 0.01);
+}
+
+// The sun moves while the camera stays (the demo's sun drag and "play the day" keep the
+// history): still pixels' history must follow the new light, not hold the old one unclipped.
+TEST_P(Block, SunMovedWithTheCameraStillLeavesNoOldLight) {
+  ValidationGuard guard;
+  const int block = GetParam();
+  Scene scene = with_block(embedded_scene("cumulus"), block);
+  auto live = std::make_shared<Scene>(scene);
+  const uint32_t settle = uint32_t(4 * block * block),
+                 frames = settle + uint32_t(block * block) + 8;
+  std::vector<uint8_t> last;
+  renderer().render({.frame = {.scene = scene, .width = W, .height = H, .live = live},
+                     .frames = frames,
+                     .on_frame = [&](uint32_t f, const RenderResult& r) {
+                       if (f + 1 == settle) live->sun.elevation_deg = 12;  // from 30
+                       last = r.ldr;
+                     }});
+  Scene moved = *live;
+  auto diff = compare_rgba8(last, reference(moved, frames - 1, 16));
+  std::printf("sun 30 -> 12 deg at frame %u, block %d: PSNR %.1f dB at frame %u\n", settle, block,
+              diff.psnr_db, frames - 1);
+  // Measured 34.1 dB (block 2) and 30.6 dB (block 4); with still pixels' history unclipped
+  // whatever the sun does, 30.2 and 28.3.
+  EXPECT_GE(diff.psnr_db, block == 4 ? 29.5 : 32.0);
 }
 
 TEST_P(Block, FirstFrameShowsNoGarbage) {

@@ -41,7 +41,7 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
         gpu::FrameParams p = make_frame_params(scene_at_frame(now, f), settings.width,
                                                settings.height, f, settings.debug_view);
         p.atmosphere = atmosphere;
-        link_previous(p, previous);
+        link_previous(p, previous, !now.weather_states.empty());
         return p;
       });
   frame.counters = graph.create_buffer("cloud counters", {sizeof(gpu::CloudCounters)});

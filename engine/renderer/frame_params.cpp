@@ -145,7 +145,7 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   // Ray-start offset within a step, per pixel sample: Halton (base 2) from index 0, i.e. 0, 0.5,
   // 0.25, 0.75, ..., so that any first 2^k samples of a pixel cover the step evenly (from index 1
   // the first two, 0.5 and 0.25, left half the step unsampled: the 8-frame default frame, two
-  // samples per pixel with block 2, was 2-3 dB further from the converged reference).
+  // samples per pixel with block 2, was 0.3-3.5 dB further from the converged reference).
   p.march.jitter = halton(static_cast<uint32_t>(samples_before % 1024), 2);
 
   p.god_rays.strength = scene.god_rays.strength;
@@ -182,7 +182,7 @@ gpu::SceneKeys make_scene_keys(const Scene& scene) {
   return keys;
 }
 
-void link_previous(gpu::FrameParams& p, const gpu::FrameParams* previous) {
+void link_previous(gpu::FrameParams& p, const gpu::FrameParams* previous, bool weather_moves) {
   const gpu::FrameParams& from = previous ? *previous : p;
   p.prev_camera = from.camera;
   p.wind.prev_offset_m = from.wind.offset_m;
@@ -193,6 +193,21 @@ void link_previous(gpu::FrameParams& p, const gpu::FrameParams* previous) {
     p.lightning.prev_intensity[k] = from.lightning.bolts[k].w;
     if (p.lightning.bolts[k].w != from.lightning.bolts[k].w) p.lightning.changed = 1.0f;
   }
+  // Still pixels may keep their history unclipped only while the picture changes by motion
+  // alone, which the reprojection follows: not while the sun moves (the demo's drag and "play the
+  // day" keep the history), the camera travels (content ahead changes with ~0 motion), the
+  // weather changes over time (a front moving in) or a flash changes the light; and only once
+  // every pixel has been traced (and its history clipped) since the last such change. The first
+  // frame is no change: nothing older than it is in the history.
+  const uint32_t block_frames = p.temporal.trace_scale * p.temporal.trace_scale;
+  const bool steady = !weather_moves && p.sun.direction == from.sun.direction &&
+                      p.camera.position == from.camera.position && p.lightning.changed == 0.0f;
+  if (!previous)
+    p.temporal.steady_frames = weather_moves ? 0 : block_frames;
+  else
+    p.temporal.steady_frames = steady ? std::min(from.temporal.steady_frames + 1, 1u << 30) : 0;
+  p.temporal.still_history =
+      previous && steady && p.temporal.steady_frames >= block_frames ? 1.0f : 0.0f;
 }
 
 // Generated from NIMBUS_SWITCHES: each row's scene field, flag and benchmark name.

@@ -20,8 +20,11 @@ gpu::SceneKeys make_scene_keys(const Scene& scene);
 
 // Copies the camera, wind and lightning intensities of the frame before (as it was rendered)
 // into `params`, and marks the history valid; without a previous frame, the history is marked
-// invalid.
-void link_previous(gpu::FrameParams& params, const gpu::FrameParams* previous);
+// invalid. Also counts the frames the picture has changed by motion alone (TemporalBlock's
+// steady_frames and still_history); `weather_moves`: the scene's weather changes over time
+// (weather_states), which no motion follows.
+void link_previous(gpu::FrameParams& params, const gpu::FrameParams* previous,
+                   bool weather_moves = false);
 
 // The atmosphere of the scene's sky.* keys (Earth's defaults otherwise), in km
 // (shared/atmosphere.h).
