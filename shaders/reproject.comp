@@ -135,12 +135,13 @@ void main() {
       float gamma = mix(f.temporal.clip_sigma, 1.0, saturate(motion * 0.5));
       float fresh = saturate(motion * 0.25);
       // Still content (moved under k_still_px) keeps its history unclipped while the picture
-      // changes by motion alone (f.temporal.still_history: not while the sun, the camera's
-      // position, the weather over time or a flash changes it, link_previous()): the box of this
+      // has changed by motion alone for block^2 frames (f.temporal.steady_frames: not while the
+      // sun, the camera's position, the weather over time or a flash changes it): the box of this
       // frame's samples is made of other pixels, and it clips away what only this pixel sees (a
       // thin sunlit edge between the traced rows, which a static view then never converges to:
       // stratocumulus 37.9 dB against 50.6 without the clip, 320x180).
-      float still = f.temporal.still_history * (1.0 - smoothstep(k_still_px.x, k_still_px.y, motion));
+      float steady = f.temporal.steady_frames >= k_block * k_block ? 1.0 : 0.0;
+      float still = steady * (1.0 - smoothstep(k_still_px.x, k_still_px.y, motion));
       // Where a flash changed the light, the history is clipped tight to this frame's samples
       // and traced pixels take this frame's sample alone.
       if (k_lightning && lightning_changed_at(world)) {

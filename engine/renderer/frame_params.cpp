@@ -199,15 +199,12 @@ void link_previous(gpu::FrameParams& p, const gpu::FrameParams* previous, bool w
   // weather changes over time (a front moving in) or a flash changes the light; and only once
   // every pixel has been traced (and its history clipped) since the last such change. The first
   // frame is no change: nothing older than it is in the history.
-  const uint32_t block_frames = p.temporal.trace_scale * p.temporal.trace_scale;
   const bool steady = !weather_moves && p.sun.direction == from.sun.direction &&
                       p.camera.position == from.camera.position && p.lightning.changed == 0.0f;
   if (!previous)
-    p.temporal.steady_frames = weather_moves ? 0 : block_frames;
+    p.temporal.steady_frames = weather_moves ? 0 : p.temporal.trace_scale * p.temporal.trace_scale;
   else
     p.temporal.steady_frames = steady ? std::min(from.temporal.steady_frames + 1, 1u << 30) : 0;
-  p.temporal.still_history =
-      previous && steady && p.temporal.steady_frames >= block_frames ? 1.0f : 0.0f;
 }
 
 // Generated from NIMBUS_SWITCHES: each row's scene field, flag and benchmark name.

@@ -20,8 +20,8 @@ gpu::SceneKeys make_scene_keys(const Scene& scene);
 
 // Copies the camera, wind and lightning intensities of the frame before (as it was rendered)
 // into `params`, and marks the history valid; without a previous frame, the history is marked
-// invalid. Also counts the frames the picture has changed by motion alone (TemporalBlock's
-// steady_frames and still_history); `weather_moves`: the scene's weather changes over time
+// invalid. Also counts the frames the picture has changed by motion alone
+// (TemporalBlock.steady_frames); `weather_moves`: the scene's weather changes over time
 // (weather_states), which no motion follows.
 void link_previous(gpu::FrameParams& params, const gpu::FrameParams* previous,
                    bool weather_moves = false);

@@ -241,8 +241,8 @@ void main() {
 
     // The march and each lit step's light cone share one sampling loop that takes one density
     // sample per pass (empty space aside, which has a loop of its own below): with `cone` < 0
-    // the next step along the ray, else cone sample `cone` of the step held in the lit_* values. lavapipe runs a loop's whole body for its 8 lanes while any lane is
-    // still in it, so a step with its cone inside cost eight samples wherever one lane of eight
+    // the next step along the ray, else cone sample `cone` of the step held in the lit_* values.
+    // lavapipe runs a loop's whole body for its 8 lanes while any lane is still in it, so a step with its cone inside cost eight samples wherever one lane of eight
     // needed them (and on every cheap, empty-space step); here the group pays one sample a pass,
     // the lanes in cloud taking more passes. The same samples, in the same order, as a step
     // followed by its cone: the picture is unchanged.

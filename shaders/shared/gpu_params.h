@@ -316,12 +316,12 @@ NIMBUS_BLOCK(TemporalBlock) {
   uint trace_scale;      // 1: every pixel traced; 2 or 4: one pixel of each 2x2 or 4x4 block
   uint trace_offset_x;   // the block's pixel traced this frame, rotating over 4 or 16 frames
   uint trace_offset_y;
-  // 1 when nothing but the camera's direction and the wind changed for the last steady_frames
-  // frames (at least block^2: every pixel traced since): the reprojection may then keep a still
-  // pixel's history unclipped. 0 while the sun, the camera's position, the weather over time or
-  // a flash changes the picture by itself.
-  float still_history;
-  uint steady_frames;  // frames since any of those last changed (0: this one did)
+  // Frames for which nothing but the camera's direction and the wind changed the picture (0
+  // while the sun, the camera's position, the weather over time or a flash changes it): from
+  // trace_scale^2 on (every pixel traced since), the reprojection may keep a still pixel's
+  // history unclipped.
+  uint steady_frames;
+  uint pad0;
 };
 NIMBUS_SIZE(TemporalBlock, 32)
 NIMBUS_OFFSET(TemporalBlock, blend, 0)
@@ -330,8 +330,8 @@ NIMBUS_OFFSET(TemporalBlock, has_history, 8)
 NIMBUS_OFFSET(TemporalBlock, trace_scale, 12)
 NIMBUS_OFFSET(TemporalBlock, trace_offset_x, 16)
 NIMBUS_OFFSET(TemporalBlock, trace_offset_y, 20)
-NIMBUS_OFFSET(TemporalBlock, still_history, 24)
-NIMBUS_OFFSET(TemporalBlock, steady_frames, 28)
+NIMBUS_OFFSET(TemporalBlock, steady_frames, 24)
+NIMBUS_OFFSET(TemporalBlock, pad0, 28)
 
 // Crepuscular rays: the cloud shadows in the air (god_rays.comp).   [3.2.2]
 NIMBUS_BLOCK(GodRaysBlock) {
