@@ -85,6 +85,7 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
       {"march.min_steps", [](Scene& s) -> Field { return &s.march.min_steps; }},
       {"march.max_steps", [](Scene& s) -> Field { return &s.march.max_steps; }},
       {"march.max_distance_km", [](Scene& s) -> Field { return &s.march.max_distance_km; }},
+      {"march.end_transmittance", [](Scene& s) -> Field { return &s.march.end_transmittance; }},
       {"march.jitter", [](Scene& s) -> Field { return &s.march.jitter; }},
       {"cirrus.coverage", [](Scene& s) -> Field { return &s.cirrus.coverage; }},
       {"cirrus.altitude_km", [](Scene& s) -> Field { return &s.cirrus.altitude_km; }},

@@ -194,6 +194,35 @@ void empty_space_step(float base, float dt, float span_start, inout float t, ino
   }
 }
 
+// The ray's start within its first step, in [0, 1) steps, before the frame's jitter.   [8.3]
+// Interleaved gradient noise (Jimenez 2014) of the traced cell, not of the pixel: its pattern
+// spreads the offsets of neighbouring rays evenly only on a unit grid, and a frame traces one
+// pixel of every block x block square. On that sparse grid the pixel's noise folded into
+// diagonal stripes that the fewer default steps left visible (a fine hatching over the 8-frame
+// default render). Each of the block^2 positions a frame traces in turn adds its share of a step
+// (f.frame's position in the cycle / block^2), so the rays of one square start a quarter step
+// apart (block 2), and a pixel's own samples still cover the step evenly through the jitter.
+float ray_start_dither(uvec2 cell) {
+  uint cycle = f.temporal.trace_scale * f.temporal.trace_scale;
+  float ign = fract(52.9829189 * fract(dot(vec2(cell), vec2(0.06711056, 0.00583715))));
+  return fract(ign + float(f.frame % cycle) / float(cycle));
+}
+
+// Cheap lighting's light cone, re-used: where the ray's transmittance has fallen below
+// k_shadowed_transmittance, the step's light reaches the viewer through at most that much, and a
+// lit step takes the optical depth toward the sun of the lit step before it, its own cone
+// marched only every k_shadowed_cone_every-th step of a run of lit steps. The default frame: 10%
+// fewer loop passes (640x360), PSNR against the converged reference within 0.2 dB (320x180).
+// Every 4th below 0.3, or every 8th below 0.2, lost 0.7-1.4 dB; every 2nd step everywhere 9 dB.
+const float k_shadowed_transmittance = 0.15;
+const int k_shadowed_cone_every = 4;
+// Does a lit step at transmittance `transmittance`, the `run`-th of consecutive lit steps (0 the
+// first), re-use the last cone's optical depth instead of marching its own?
+bool reuses_cone(float transmittance, int run) {
+  return enabled(NIMBUS_OPT_CHEAP_LIGHTING) && run > 0 && transmittance < k_shadowed_transmittance &&
+         run % k_shadowed_cone_every != 0;
+}
+
 // Passes through the march loop (CloudCounters.passes).
 uint n_passes = 0u;
 
@@ -214,6 +243,9 @@ void main() {
   float transmittance = 1.0;
   float sunlight = exposed_sunlight(sky_irradiance);
   float depth_weight = 0.0, depth_sum = 0.0, debug_density = 0.0, debug_light = 0.0;
+  // Early termination: the ray ends once this little light gets through.   [7.1]
+  float end_transmittance =
+      enabled(NIMBUS_OPT_EARLY_TERMINATION) ? f.keys.march_end_transmittance : 0.0;
   if (span.y > span.x) {
     float length_m = span.y - span.x;
     // Adaptive steps: horizon rays are longest and get the most steps.   [7.2]
@@ -222,9 +254,8 @@ void main() {
                             saturate(length_m / f.march.horizon_length_m))
                       : f.march.max_steps;
     float dt = length_m / steps;
-    // Start inside the first step: per-pixel dither plus the frame's Halton jitter.   [8.3]
-    float dither = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
-    float offset = fract(dither + (enabled(NIMBUS_OPT_JITTER) ? f.march.jitter : 0.0));
+    // Start inside the first step: a dither per traced cell plus the frame's Halton jitter.
+    float offset = fract(ray_start_dither(cell) + (enabled(NIMBUS_OPT_JITTER) ? f.march.jitter : 0.0));
     float t = span.x + offset * dt;
 
     float cos_theta = dot(dir, f.sun.direction);
@@ -249,6 +280,10 @@ void main() {
     int cone = -1;
     vec3 lit_world = vec3(0.0);
     float lit_h = 0.0, lit_density = 0.0, lit_absorb = 1.0, lit_depth = 0.0;
+    // The optical depth toward the sun of the last marched cone, and how many lit steps in a row
+    // the ray has taken (reuses_cone).
+    float cone_depth = 0.0;
+    int lit_run = 0;
     // A lit step whose light is not yet added (its radiance, the octaves, the sun through the
     // atmosphere and the sky light, is much of a pass's cost): where it is, its optical depth
     // toward the sun, its absorption, the transmittance in front of it and its opacity. lavapipe
@@ -280,9 +315,10 @@ void main() {
                          empty_run);
       }
       for (;;) {
-        // With cheap lighting a lit step ends on its cone's last pass; without it every step is
-        // lit on its own pass.
-        bool ending = !enabled(NIMBUS_OPT_CHEAP_LIGHTING) || cone == k_cone_count - 1;
+        // With cheap lighting a lit step ends on its cone's last pass, or on its own pass where it
+        // re-uses the last cone; without it every step is lit on its own pass.
+        bool ending = !enabled(NIMBUS_OPT_CHEAP_LIGHTING) || cone == k_cone_count - 1 ||
+                      (cone < 0 && in_cloud && reuses_cone(transmittance, lit_run));
         if (subgroupAny(held && ending) || subgroupAll(cone < 0 && !in_cloud)) break;
         bool stepping = cone < 0;
         if (stepping && !(t < span.y && guard-- > 0)) {
@@ -309,8 +345,11 @@ void main() {
           // Precipitation absorbs more: rain clouds are darker.   [5.6]
           lit_absorb = 1.0 + s.weather.g * f.light.precipitation_absorption;
           lit_depth = 0.0;
+          bool reuse = density > 0.0 && reuses_cone(transmittance, lit_run);
+          lit_run = density > 0.0 ? lit_run + 1 : 0;
+          if (reuse) lit_depth = cone_depth;
           // Cheap lighting: no cone where the step found no cloud.   [7.3]
-          if (enabled(NIMBUS_OPT_CHEAP_LIGHTING) && density > 0.0) {
+          if (enabled(NIMBUS_OPT_CHEAP_LIGHTING) && density > 0.0 && !reuse) {
             cone = 0;
             continue;
           }
@@ -327,6 +366,7 @@ void main() {
           if (++cone < k_cone_count) continue;
           cone = -1;
           lit_depth += far_light_depth(lit_world, lit_h);
+          cone_depth = lit_depth;
         }
         // The step at t is sampled and its cone summed: hold it for its light.
         if (lit_density > 0.0) {
@@ -345,7 +385,7 @@ void main() {
           transmittance *= step_transmittance;
           debug_density += lit_density * dt;
           debug_light = max(debug_light, tau_light);
-          if (transmittance < 0.01 && enabled(NIMBUS_OPT_EARLY_TERMINATION)) {
+          if (transmittance < end_transmittance) {
             marching = false;
             break;
           }
@@ -363,9 +403,14 @@ void main() {
     }
   }
 
-  // Early termination leaves up to 1% of the background: a cloud that opaque hides it all (else
-  // the sun's disc, thousands of times the sky, shines through an overcast as a white dot).
-  if (transmittance < 0.01) transmittance = 0.0;
+  // An early-terminated ray stands for the whole cloud behind its end: the light it would still
+  // have gathered is taken to be like the light so far (premultiplied colour / (1 - T)), as if
+  // the cloud went on the same (march.end_transmittance 0.05 instead of 0.01: 11% less trace
+  // at 1280x720, PSNR against the converged reference -0.5 to +0.7 dB, 320x180; without the
+  // extrapolation 0.4 dB lower). Then, and below 1% in any ray, the cloud hides the background:
+  // else the sun's disc, thousands of times the sky, shines through an overcast as a white dot.
+  if (transmittance < end_transmittance) color /= 1.0 - transmittance;
+  if (transmittance < max(end_transmittance, 0.01)) transmittance = 0.0;
   // Aerial perspective: distant clouds fade into the air in front of them.
   float alpha = 1.0 - transmittance;
   float distance_m = 0.0;

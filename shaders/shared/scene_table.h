@@ -97,6 +97,7 @@
   X(march, min_steps, Integer, "min steps", "", 4, 512, 36, "steps of the shortest (zenith) rays") \
   X(march, max_steps, Integer, "max steps", "", 8, 1024, 96, "steps of the longest (horizon) rays") \
   X(march, max_distance_km, Number, "max distance", "km", 5, 400, 60, "rays stop marching after this distance") \
+  X(march, end_transmittance, Number, "end transmittance", "", 0.001, 0.2, 0.05, "early termination: a ray ends once this little light gets through, the light it would still gather taken to be like the light so far; lower is slower and closer to the converged picture") \
   X(march, jitter, Switch, "jitter", "on/off", 0, 1, true, "Halton-jitter the ray start per frame")
 
 #define NIMBUS_SCENE_KEYS_cirrus(X) \
