@@ -13,9 +13,11 @@
 namespace nimbus {
 
 // Texels across the square map for a frame of width x height: it costs size^2 * 16 density
-// samples, so it follows the frame (half its longer side), 64 to 256 across.
+// samples, so it follows the frame (half its longer side), 64 to 160 across (texels of 500 m at
+// the default 40 km half width). 256 across cost 16 ms of the 1280x720 frame against 7 ms, for
+// a picture 57-66 dB from 160's (cumulus, sunset, toward-sun; the haze of distant clouds).
 inline uint32_t cloud_shadow_size(uint32_t width, uint32_t height) {
-  return std::clamp<uint32_t>(std::max(width, height) / 2, 64, 256);
+  return std::clamp<uint32_t>(std::max(width, height) / 2, 64, 160);
 }
 
 inline ImageHandle add_cloud_shadow_pass(RenderGraph& graph, BufferHandle frame_params,

@@ -99,7 +99,10 @@ vec3 cone_point(vec3 world, int i) {
   return world + f.sun.direction * (float(i) + 0.5) * step_len +
          cone_offset(i) * step_len * float(i) * 0.5;
 }
-float cone_lod(int i) { return i == 6 ? 3.0 : float(i) * 0.5; }
+// Whole mips, i/2 rounded down: a fractional one blends two mip levels, and lavapipe (Mesa 22.3)
+// then fetches both for every lane of the pass; the trace at 1280x720 took 247 ms with i/2 and
+// 226-230 with whole mips (PSNR 0.0-0.4 dB lower against the converged reference, 320x180).
+float cone_lod(int i) { return i == 6 ? 3.0 : float(i / 2); }
 float cone_length(int i) {
   return i == 6 ? f.light.cone_length_m * 2.0 : f.light.cone_length_m / 6.0;
 }
