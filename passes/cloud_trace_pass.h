@@ -3,9 +3,12 @@
 // and calls it; docs/adding-a-pass.md walks through a new one.
 #pragma once
 
+#include <algorithm>
+#include <memory>
 #include <optional>
 
 #include "graph/gpu_graph.h"
+#include "passes/frame_rows.h"
 #include "passes/passes.h"
 
 namespace nimbus {
@@ -41,13 +44,11 @@ struct CloudTraceSwitches {
   bool profiles = false;    // clouds.profiles names a table (the profile LUT is sampled)
   bool flat_bases = false;  // tests: without the base-darkening term (the reference's tests)
 };
-inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle frame_params,
-                                              const CloudTextureHandles& textures,
-                                              BufferHandle counters,
-                                              std::optional<ImageHandle> light_volume,
-                                              const CloudAtmosphere& atmosphere, uint32_t width,
-                                              uint32_t height, uint32_t block,
-                                              const CloudTraceSwitches& switches) {
+inline CloudTraceOutputs add_cloud_trace_pass(
+    RenderGraph& graph, BufferHandle frame_params, const CloudTextureHandles& textures,
+    BufferHandle counters, std::optional<ImageHandle> light_volume,
+    const CloudAtmosphere& atmosphere, uint32_t width, uint32_t height, uint32_t block,
+    const CloudTraceSwitches& switches, std::shared_ptr<const gpu::FrameParams> frame = nullptr) {
   const uint32_t w = (width + block - 1) / block, h = (height + block - 1) / block;
   const ImageDesc desc{.width = w, .height = h, .format = VK_FORMAT_R16G16B16A16_SFLOAT};
   const std::string suffix = block == 1 ? "" : block == 2 ? " (quarter)" : " (1/16)";
@@ -56,30 +57,40 @@ inline CloudTraceOutputs add_cloud_trace_pass(RenderGraph& graph, BufferHandle f
       graph.create_image("cloud depth" + suffix,
                          {.width = w, .height = h, .format = VK_FORMAT_R32_SFLOAT}),
       graph.create_image("cloud debug" + suffix, desc)};
-  PassBuilder pass = graph.add_pass("cloud trace" + suffix);
-  pass.shader(light_volume ? "clouds_light_volume" : "clouds")
-      .specialise(0, switches.flags)
-      .specialise(1, switches.lightning ? 1u : 0u)
-      .specialise(2, switches.profiles ? 1u : 0u)
-      .specialise(3, switches.flat_bases ? 1u : 0u)
-      .uniform_read(frame_params)
-      .sampled_read(textures.base, SamplerKind::LinearRepeat)
-      .sampled_read(textures.detail, SamplerKind::LinearRepeat)
-      .sampled_read(textures.noise2d, SamplerKind::LinearRepeat)
-      .sampled_read(textures.weather, SamplerKind::LinearRepeat)
-      .storage_write(out.clouds)
-      .storage_write(out.debug)
-      .storage_read_write(counters)
-      .storage_write(out.depth);
-  if (light_volume) pass.sampled_read(*light_volume);  // LinearClamp: the box's faces extend out
-  pass.sampled_read(atmosphere.transmittance)
-      .sampled_read(atmosphere.irradiance)
-      .sampled_read(atmosphere.aerial)
-      .sampled_read(textures.profiles);
-  pass.execute([=](PassContext& ctx) {
-    ctx.dispatch(PassContext::groups(w, NIMBUS_TRACE_GROUP_X),
-                 PassContext::groups(h, NIMBUS_TRACE_GROUP_Y));
-  });
+  // Cell row c traces pixel row c * block + (0 .. block - 1): from the first cell row at or past
+  // the first cloudless pixel row, rounded up to the workgroup's rows, nothing is marched.
+  std::function<uint32_t()> split;
+  if (frame)
+    split = [=] {
+      const uint32_t cells = (first_cloudless_row(*frame, height) + block - 1) / block;
+      return (cells + NIMBUS_TRACE_GROUP_Y - 1) / NIMBUS_TRACE_GROUP_Y * NIMBUS_TRACE_GROUP_Y;
+    };
+  add_row_passes(graph,
+                 {"cloud trace" + suffix, "cloud trace clear" + suffix, w, h, NIMBUS_TRACE_GROUP_X,
+                  NIMBUS_TRACE_GROUP_Y},
+                 split, [&](PassBuilder& pass, RowPart part) {
+                   pass.shader(light_volume ? "clouds_light_volume" : "clouds")
+                       .specialise(0, switches.flags)
+                       .specialise(1, switches.lightning ? 1u : 0u)
+                       .specialise(2, switches.profiles ? 1u : 0u)
+                       .specialise(3, switches.flat_bases ? 1u : 0u)
+                       .specialise(4, part == RowPart::Beyond ? 1u : 0u)  // k_clear
+                       .push<gpu::DispatchRows>()
+                       .uniform_read(frame_params)
+                       .sampled_read(textures.base, SamplerKind::LinearRepeat)
+                       .sampled_read(textures.detail, SamplerKind::LinearRepeat)
+                       .sampled_read(textures.noise2d, SamplerKind::LinearRepeat)
+                       .sampled_read(textures.weather, SamplerKind::LinearRepeat);
+                   write_rows(pass, out.clouds, part);
+                   write_rows(pass, out.debug, part).storage_read_write(counters);
+                   write_rows(pass, out.depth, part);
+                   if (light_volume)
+                     pass.sampled_read(*light_volume);  // LinearClamp: the faces extend out
+                   pass.sampled_read(atmosphere.transmittance)
+                       .sampled_read(atmosphere.irradiance)
+                       .sampled_read(atmosphere.aerial)
+                       .sampled_read(textures.profiles);
+                 });
   return out;
 }
 

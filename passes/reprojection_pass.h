@@ -3,8 +3,12 @@
 // and calls it; docs/adding-a-pass.md walks through a new one.
 #pragma once
 
+#include <algorithm>
+#include <memory>
+
 #include "graph/gpu_graph.h"
 #include "passes/cloud_trace_pass.h"
+#include "passes/frame_rows.h"
 
 namespace nimbus {
 
@@ -12,26 +16,39 @@ namespace nimbus {
 // keeps as a history image and returns. `block` must be the trace's (f.temporal.trace_scale);
 // `lightning`: the scene's lightning.enabled. Both are specialisation constants of the shader
 // (reproject.comp says why), so the pipeline holds only the code the scene can reach.
+// With `frame` (the frame's parameters as the frame-params pass last made them) the rows where no
+// ray meets the cloud layer (below the horizon of a camera under it: a third or more of the
+// default frame) are cleared by a pipeline without the reprojection ("reprojection clear"),
+// from the whole tile past the trace's last cloudy row and the 3x3 cells around it.
 inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_params,
                                          const CloudTraceOutputs& trace, uint32_t width,
                                          uint32_t height, uint32_t block = 2,
-                                         bool lightning = false) {
+                                         bool lightning = false,
+                                         std::shared_ptr<const gpu::FrameParams> frame = nullptr) {
   ImageHandle history = graph.create_history_image(
       "clouds (reprojected)",
       {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
-  graph.add_pass("reprojection")
-      .shader("reproject")
-      .specialise(0, block)
-      .specialise(1, lightning ? 1u : 0u)
-      .uniform_read(frame_params)
-      .sampled_read(trace.clouds)
-      .sampled_read(trace.depth)
-      .history_read(history)
-      .storage_write(history)
-      .execute([=](PassContext& ctx) {
-        ctx.dispatch(PassContext::groups(width, NIMBUS_TILE),
-                     PassContext::groups(height, NIMBUS_TILE));
-      });
+  // A pixel reads the cells of the 3x3 around its own: the reprojection takes two cells (2 x
+  // block rows) more, to the next whole tile.
+  std::function<uint32_t()> split;
+  if (frame)
+    split = [=] {
+      return whole_tiles(first_cloudless_row(*frame, height) + 2 * block + NIMBUS_TILE - 1);
+    };
+  add_row_passes(graph,
+                 {"reprojection", "reprojection clear", width, height, NIMBUS_TILE, NIMBUS_TILE},
+                 split, [&](PassBuilder& pass, RowPart part) {
+                   pass.shader("reproject")
+                       .specialise(0, block)
+                       .specialise(1, lightning ? 1u : 0u)
+                       .specialise(2, part == RowPart::Beyond ? 1u : 0u)  // k_clear
+                       .push<gpu::DispatchRows>()
+                       .uniform_read(frame_params)
+                       .sampled_read(trace.clouds)
+                       .sampled_read(trace.depth)
+                       .history_read(history);
+                   write_rows(pass, history, part);
+                 });
   return history;
 }
 

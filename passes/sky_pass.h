@@ -3,8 +3,11 @@
 // and calls it; docs/adding-a-pass.md walks through a new one.
 #pragma once
 
+#include <memory>
+
 #include "graph/gpu_graph.h"
 #include "passes/atmosphere_luts_pass.h"
+#include "passes/frame_rows.h"
 #include "passes/passes.h"
 
 namespace nimbus {
@@ -24,27 +27,36 @@ inline const char* sky_shader(SkyVariant v) {
 
 // Sky, sun disc, ground and cirrus into a new HDR image, from the sky-view LUT
 // (sky_view_pass.h), the transmittance LUT and the sky light at the cloud layer
-// (sky_irradiance_pass.h).
+// (sky_irradiance_pass.h). With `frame` (the frame's parameters as the frame-params pass last
+// made them) two passes draw it: "sky" the rows above the horizon with a pipeline that has no
+// ground, "sky ground" the rest with one that has (the ground cost every pixel of the frame:
+// 12 of its 33 ms at 1280x720). Without, one pass draws every row with the ground.
 inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
                                 const CloudTextureHandles& textures, ImageHandle sky_view,
                                 const AtmosphereLuts& luts, ImageHandle sky_irradiance,
                                 ImageHandle cloud_shadow_map, uint32_t width, uint32_t height,
-                                SkyVariant variant = {}) {
+                                SkyVariant variant = {},
+                                std::shared_ptr<const gpu::FrameParams> frame = nullptr) {
   ImageHandle sky = graph.create_image(
       "sky", {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
-  PassBuilder pass = graph.add_pass("sky");
-  pass.shader(sky_shader(variant))
-      .uniform_read(frame_params)
-      .storage_write(sky)
-      .sampled_read(sky_view)
-      .sampled_read(luts.transmittance)
-      .sampled_read(sky_irradiance)
-      .sampled_read(cloud_shadow_map);  // cloud_shadow_pass.h: shadows on the ground
-  // Bindings follow the declarations: the cirrus' texture last, where only its variants have it.
-  if (variant.cirrus) pass.sampled_read(textures.noise2d, SamplerKind::LinearRepeat);
-  pass.execute([=](PassContext& ctx) {
-    ctx.dispatch(PassContext::groups(width, NIMBUS_TILE), PassContext::groups(height, NIMBUS_TILE));
-  });
+  std::function<uint32_t()> split;
+  if (frame) split = [=] { return whole_tiles(first_ground_row(frame->camera, height)); };
+  add_row_passes(graph, {"sky", "sky ground", width, height, NIMBUS_TILE, NIMBUS_TILE}, split,
+                 [&](PassBuilder& pass, RowPart part) {
+                   pass.shader(sky_shader(variant))
+                       .specialise(0, part == RowPart::Above ? 0u : 1u)  // k_ground
+                       .push<gpu::DispatchRows>()
+                       .uniform_read(frame_params);
+                   write_rows(pass, sky, part)
+                       .sampled_read(sky_view)
+                       .sampled_read(luts.transmittance)
+                       .sampled_read(sky_irradiance)
+                       .sampled_read(cloud_shadow_map);  // cloud_shadow_pass.h: the ground's
+                   // Bindings follow the declarations: the cirrus' texture last, where only its
+                   // variants have it.
+                   if (variant.cirrus)
+                     pass.sampled_read(textures.noise2d, SamplerKind::LinearRepeat);
+                 });
   return sky;
 }
 

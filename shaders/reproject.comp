@@ -18,11 +18,16 @@
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
 layout(constant_id = 0) const uint k_block = 2u;         // temporal.block, 2 or 4 (trace_scale)
 layout(constant_id = 1) const bool k_lightning = false;  // lightning.enabled
+// Rows where no ray meets the cloud layer (passes/frame_rows.h): this pipeline clears them, and
+// has none of the reprojection's code.
+layout(constant_id = 2) const bool k_clear = false;
+layout(push_constant) uniform Push { DispatchRows rows; };
 #include "shared/frame_uniform.glsl"
 layout(set = 0, binding = 1) uniform sampler2D current;        // 1/s resolution
 layout(set = 0, binding = 2) uniform sampler2D current_depth;  // 1/s resolution
 layout(set = 0, binding = 3) uniform sampler2D history;        // previous frame, full resolution
-layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D result;
+// Read-write: the clear's dispatch adds its rows to the image the reprojection's began.
+layout(set = 0, binding = 4, rgba16f) uniform image2D result;
 
 #include "shared/sky.glsl"
 
@@ -79,9 +84,13 @@ bool lightning_changed_at(vec3 world) {
 }
 
 void main() {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy) + ivec2(0, rows.first_row);
   ivec2 size = ivec2(f.width, f.height);
   if (pixel.x >= size.x || pixel.y >= size.y) return;
+  if (k_clear) {
+    imageStore(result, pixel, vec4(0.0));
+    return;
+  }
   ivec2 offset = ivec2(f.temporal.trace_offset_x, f.temporal.trace_offset_y);
   ivec2 quarter_size = textureSize(current, 0);
   const int scale = int(k_block);  // f.temporal.trace_scale: & (scale - 1) is the remainder

@@ -101,6 +101,51 @@ TEST(Render, TwoRunsAreBitIdentical) {
   EXPECT_GT(a.counters.rays, 0u);
 }
 
+// The cloud trace, the reprojection and the sky draw the rows beyond the horizon with cheaper
+// pipelines (passes/frame_rows.h): the same picture to the bit and the same work counted, for
+// views where the split falls inside the frame (the default, a camera looking down from under
+// the layer, the temporal block 4, no temporal pipeline, a pan that moves the horizon) and one
+// where nothing is split (above the layer).
+TEST(Render, SplittingAtTheHorizonChangesNoPixel) {
+  ValidationGuard guard;
+  struct View {
+    const char* name;
+    Scene scene;
+    uint32_t frames;
+  };
+  std::vector<View> views;
+  views.push_back({"default", default_scene(), 6});
+  Scene down = embedded_scene("rain");
+  down.camera.pitch_deg = -12.0f;
+  views.push_back({"rain, looking down", down, 4});
+  Scene block4 = default_scene();
+  block4.temporal.block = 4;
+  views.push_back({"block 4", block4, 5});
+  Scene still = default_scene();
+  still.temporal.enabled = false;
+  views.push_back({"no temporal", still, 2});
+  Scene pan = default_scene();
+  pan.path.pitch_dps = -40.0f;
+  pan.path.yaw_dps = 30.0f;
+  views.push_back({"pan", pan, 4});
+  Scene above = default_scene();
+  above.camera.altitude_m = above.clouds.top_km * 1000.0f + 1000.0f;
+  above.camera.pitch_deg = -30.0f;
+  views.push_back({"above the layer", above, 2});
+  for (const View& v : views) {
+    FrameSettings split{.scene = v.scene, .width = 128, .height = 72};
+    FrameSettings whole = split;
+    whole.split_at_horizon = false;
+    RenderResult a = renderer().render({.frame = split, .frames = v.frames});
+    RenderResult b = renderer().render({.frame = whole, .frames = v.frames});
+    EXPECT_EQ(a.ldr, b.ldr) << v.name;
+    EXPECT_EQ(a.counters.rays, b.counters.rays) << v.name;
+    EXPECT_EQ(a.counters.passes, b.counters.passes) << v.name;
+    EXPECT_NE(a.plan.find("cloud trace clear"), std::string::npos) << v.name;
+    EXPECT_EQ(b.plan.find("cloud trace clear"), std::string::npos) << v.name;
+  }
+}
+
 // ---- optimisation switches ------------------------------------------------------------------
 
 Scene all_optimisations_off(Scene s) {

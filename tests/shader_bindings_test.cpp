@@ -74,9 +74,10 @@ TEST(ShaderBindings, ReflectionGivesBindingsTypesAndPushConstantSizes) {
     EXPECT_EQ(clouds.bindings[i].binding, i);
     EXPECT_EQ(clouds.bindings[i].type, want[i]) << "binding " << i;
   }
-  EXPECT_TRUE(clouds.bindings[5].writeonly);  // the cloud image is only stored to
+  // The cloud image is read-write: the clear's dispatch keeps the march's rows (frame_rows.h).
+  EXPECT_FALSE(clouds.bindings[5].writeonly);
   EXPECT_FALSE(clouds.bindings[7].readonly);  // the counters are added to atomically
-  EXPECT_EQ(clouds.push_constant_bytes, 0u);
+  EXPECT_EQ(clouds.push_constant_bytes, sizeof(gpu::DispatchRows));
 
   EXPECT_EQ(parse_reflection(shaders::reflection("tonemap")).push_constant_bytes,
             sizeof(gpu::TonemapParams));

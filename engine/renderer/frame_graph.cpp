@@ -1,5 +1,6 @@
 #include "renderer/frame_graph.h"
 
+#include <memory>
 #include <optional>
 
 #include "passes/accumulate_pass.h"
@@ -35,13 +36,19 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   // a live sky.* edit takes effect when the graph is rebuilt (the demo rebuilds on any edit but
   // the camera's and the time's), never as LUTs of one atmosphere read as another.
   const gpu::AtmosphereParams atmosphere = make_atmosphere_params(scene);
+  // The frame's parameters as the frame-params pass (recorded first) made them, for the passes
+  // whose dispatch follows the camera (their split at the horizon).
+  auto latest = std::make_shared<gpu::FrameParams>();
+  const std::shared_ptr<const gpu::FrameParams> split =
+      settings.split_at_horizon ? latest : nullptr;
   BufferHandle params = add_frame_params_pass(
-      graph, [settings, atmosphere](uint64_t f, const gpu::FrameParams* previous) {
+      graph, [settings, atmosphere, latest](uint64_t f, const gpu::FrameParams* previous) {
         const Scene& now = settings.live ? *settings.live : settings.scene;
         gpu::FrameParams p = make_frame_params(scene_at_frame(now, f), settings.width,
                                                settings.height, f, settings.debug_view);
         p.atmosphere = atmosphere;
         link_previous(p, previous, !now.weather_states.empty());
+        *latest = p;
         return p;
       });
   frame.counters = graph.create_buffer("cloud counters", {sizeof(gpu::CloudCounters)});
@@ -56,7 +63,7 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   ImageHandle shadow = add_cloud_shadow_pass(graph, params, textures, cloud_shadow_size(w, h));
   ImageHandle aerial = add_aerial_perspective_pass(graph, params, luts, shadow);
   ImageHandle sky = add_sky_pass(graph, params, textures, sky_view, luts, irradiance, shadow, w, h,
-                                 sky_variant_of(scene));
+                                 sky_variant_of(scene), split);
   std::optional<ImageHandle> light;
   if (scene.optimise.light_volume)
     light = add_light_volume_pass(graph, params, textures, frame.counters, light_volume_size(w, h));
@@ -66,10 +73,11 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
                                                  {.flags = switch_flags(scene),
                                                   .lightning = scene.lightning.enabled,
                                                   .profiles = !scene.clouds.profiles.empty(),
-                                                  .flat_bases = settings.flat_bases});
+                                                  .flat_bases = settings.flat_bases},
+                                                 split);
   ImageHandle clouds =
       temporal ? add_reprojection_pass(graph, params, trace, w, h, uint32_t(scene.temporal.block),
-                                       scene.lightning.enabled)
+                                       scene.lightning.enabled, split)
                : trace.clouds;
   ImageHandle rays = add_god_rays_pass(graph, params, luts, irradiance, shadow, w, h);
   ImageHandle composite =

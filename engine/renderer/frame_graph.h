@@ -28,6 +28,10 @@ struct FrameSettings {
   // shader, cloud_trace.glsl), for the single-scattering comparison with the path-traced
   // reference.
   bool flat_bases = false;
+  // The cloud trace, the reprojection and the sky leave the rows beyond the horizon to a second
+  // pipeline without the code those rows cannot need (passes/frame_rows.h). Tests: false draws
+  // every row with the full pipelines, to check that the split changes no pixel.
+  bool split_at_horizon = true;
 };
 
 struct FrameGraph {

@@ -11,10 +11,11 @@ layout(set = 0, binding = 1) uniform sampler3D base_noise;
 layout(set = 0, binding = 2) uniform sampler3D detail_noise;
 layout(set = 0, binding = 3) uniform sampler2D noise_2d;
 layout(set = 0, binding = 4) uniform sampler2D weather_map;
-layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D cloud_out;
-layout(set = 0, binding = 6, rgba16f) uniform writeonly image2D debug_out;
+// Read-write, as the two below: the clear's dispatch adds its rows to what the march's began.
+layout(set = 0, binding = 5, rgba16f) uniform image2D cloud_out;
+layout(set = 0, binding = 6, rgba16f) uniform image2D debug_out;
 layout(set = 0, binding = 7) buffer Counters { CloudCounters counters; };
-layout(set = 0, binding = 8, r32f) uniform writeonly image2D depth_out;
+layout(set = 0, binding = 8, r32f) uniform image2D depth_out;
 #ifdef NIMBUS_LIGHT_VOLUME
 layout(set = 0, binding = 9) uniform sampler3D light_volume;  // light_volume.comp
 #define NIMBUS_ATMOSPHERE_BINDING 10
@@ -37,6 +38,10 @@ layout(constant_id = 2) const bool k_profiles = false;     // FrameParams.profil
 // Tests: without the height term that darkens cloud bases, for the single-scattering comparison
 // with the path-traced reference (FrameSettings.flat_bases).
 layout(constant_id = 3) const bool k_flat_bases = false;
+// Rows of cells whose rays cannot meet the cloud layer (passes/frame_rows.h): this pipeline
+// writes them what a ray that misses the shell writes, and has none of the march's code.
+layout(constant_id = 4) const bool k_clear = false;
+layout(push_constant) uniform Push { DispatchRows rows; };
 #define NIMBUS_FLAGS k_flags
 #define NIMBUS_PROFILES k_profiles
 
@@ -227,10 +232,16 @@ bool reuses_cone(float transmittance, int run) {
 uint n_passes = 0u;
 
 void main() {
-  uvec2 cell = gl_GlobalInvocationID.xy;
+  uvec2 cell = gl_GlobalInvocationID.xy + uvec2(0, rows.first_row);
   uvec2 trace_size =
       (uvec2(f.width, f.height) + f.temporal.trace_scale - 1u) / f.temporal.trace_scale;
   if (cell.x >= trace_size.x || cell.y >= trace_size.y) return;
+  if (k_clear) {
+    imageStore(cloud_out, ivec2(cell), vec4(0.0));
+    imageStore(depth_out, ivec2(cell), vec4(0.0));
+    imageStore(debug_out, ivec2(cell), vec4(0.0, 1.0, 0.0, 0.0));
+    return;
+  }
   uvec2 pixel = min(cell * f.temporal.trace_scale +
                         uvec2(f.temporal.trace_offset_x, f.temporal.trace_offset_y),
                     uvec2(f.width, f.height) - 1u);

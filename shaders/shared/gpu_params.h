@@ -484,6 +484,16 @@ struct CloudCounters {
 };
 NIMBUS_SIZE(CloudCounters, 32)
 
+// sky.comp and reproject.comp: the first row of the frame this dispatch draws (passes/frame_rows.h:
+// the rows on either side of the horizon are drawn by two pipelines).
+struct DispatchRows {
+  uint first_row;
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+NIMBUS_SIZE(DispatchRows, 16)
+
 // composite.comp
 struct CompositeParams {
   uint width;

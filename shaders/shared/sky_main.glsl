@@ -13,8 +13,14 @@
 #include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
+// Whether this pipeline draws the ground (passes/sky_pass.h): lavapipe runs the ground's code in
+// every pixel it is compiled into (a loop's body runs once even with no lane in it), so the rows
+// above the horizon are drawn by a pipeline without it.
+layout(constant_id = 0) const bool k_ground = true;
+layout(push_constant) uniform Push { DispatchRows rows; };
 #include "shared/frame_uniform.glsl"
-layout(set = 0, binding = 1, rgba16f) uniform writeonly image2D sky_out;
+// Read-write: the ground's dispatch adds its rows to the image the sky's dispatch began.
+layout(set = 0, binding = 1, rgba16f) uniform image2D sky_out;
 layout(set = 0, binding = 2) uniform sampler2D sky_view;           // sky view lut
 layout(set = 0, binding = 3) uniform sampler2D transmittance_lut;  // transmittance lut
 layout(set = 0, binding = 4) uniform sampler2D sky_irradiance;     // 2 x 1: cloud bottom, top
@@ -51,11 +57,12 @@ const int k_ground_steps = 4;
 // upper half of the sphere the sky irradiance averages, so about 2 pi times that mean radiance).
 // Zero where the ray misses the ground.
 vec3 ground_light(vec3 dir, float sunlight) {
+  if (!k_ground) return vec3(0.0);
   vec2 hit = ray_sphere(f.camera.altitude_m, dir.y, 0.0);
   bool on_ground = dir.y < 0.0 && hit.x <= hit.y;
   vec3 light = vec3(0.0);
-  // A loop of 0 or 1 trips, not an if: lavapipe (Mesa 22.3) runs both sides of every branch but
-  // leaves a loop as soon as none of its 8 lanes is in it, so blocks of sky skip the ground.
+  // A loop of 0 or 1 trips (lavapipe runs its body once even where no lane is on the ground, so
+  // it saves nothing there: k_ground is what keeps the ground's cost out of the sky's rows).
   for (int once = on_ground ? 1 : 0; once > 0; --once) {
     vec3 ground = f.camera.position + dir * (hit.x > 0.0 ? hit.x : hit.y);
     float shade = 1.0 - cloud_shadow(cloud_shadow_map, ground);
@@ -103,7 +110,7 @@ vec3 over_cirrus(vec3 color, vec3 dir, float sunlight) {
 #endif
 
 void main() {
-  uvec2 pixel = gl_GlobalInvocationID.xy;
+  uvec2 pixel = gl_GlobalInvocationID.xy + uvec2(0, rows.first_row);
   if (pixel.x >= f.width || pixel.y >= f.height) return;
   vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(f.width, f.height));
   float sunlight = exposed_sunlight(sky_irradiance);
