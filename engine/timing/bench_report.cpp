@@ -80,7 +80,7 @@ std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTa
      << fmt("%.3f", probe.random.ms) << " | " << rate(probe.random.per_second()) << " |\n\n"
      << "The device's limit is the fastest of them, " << rate(probe.limit())
      << "fetches/s: the cloud pass reads level 0 of the base volume for its march, but its "
-        "light cone reads levels 0.5 to 3 and the detail volume is 32^3, so much of what it "
+        "light cone reads levels 0 to 3 and the detail volume is 32^3, so much of what it "
         "fetches is cache-resident.\n\n"
      << "The cloud pass's 3D fetches (2 per full density sample, 1 per cheap sample; "
         "`engine/timing/fetch_counts.h`) per second of its GPU time, as a fraction of the "
