@@ -1,9 +1,9 @@
 // Which rows of the frame can show what, from the camera alone. lavapipe (Mesa 22.3) pays for a
 // shader's code in every pixel it is compiled into, whatever its branches say (a loop's body runs
 // once even with no lane in it), so a pass whose work ends at the horizon draws the rows beyond
-// it with a second pipeline that lacks that code (the sky's ground: sky_pass.h; the clouds'
-// reprojection: reprojection_pass.h).
-// One pass a file, header only; this one is a helper of two of them.
+// it with a second pipeline that lacks that code (the sky's ground: sky_pass.h; the cloud march:
+// cloud_trace_pass.h; the clouds' reprojection: reprojection_pass.h).
+// One pass a file, header only; this one is a helper of those three.
 #pragma once
 
 #include <algorithm>
@@ -52,11 +52,12 @@ inline uint32_t first_ground_row(const gpu::CameraBlock& camera, uint32_t height
 
 // The first row of the frame `p` from which no row's ray meets the cloud shell
 // (shared/cloud_math.h, shell_interval, as the trace asks it): below the horizon of a camera
-// under the layer, rays that hit the ground or pass under the shell. Each row is judged by its
-// highest ray, raised by 1e-3 for the GPU's rounding. `height` (every row) for a camera that
-// rolls or sits in or above the layer, whose every row may see cloud.
+// under the layer, rays that hit the ground or pass under the shell. Under the layer the rays
+// that meet it are the ones that rise most, so each row is judged by its highest ray, raised by
+// 1e-3 for the GPU's rounding. `height` (every row) for a camera that rolls or sits in or above
+// the layer (there the rays that meet it are the ones that fall most, from any row).
 inline uint32_t first_cloudless_row(const gpu::FrameParams& p, uint32_t height) {
-  if (!camera_is_level(p.camera)) return height;
+  if (!camera_is_level(p.camera) || !(p.camera.altitude_m < p.clouds.bottom_m)) return height;
   uint32_t row = height;
   while (row > 0) {
     const float dir_y = row_rise(p.camera, row - 1, height).highest_dir_y + 1e-3f;

@@ -19,7 +19,10 @@ namespace nimbus {
 // With `frame` (the frame's parameters as the frame-params pass last made them) the rows where no
 // ray meets the cloud layer (below the horizon of a camera under it: a third or more of the
 // default frame) are cleared by a pipeline without the reprojection ("reprojection clear"),
-// from the whole tile past the trace's last cloudy row and the 3x3 cells around it.
+// from the first cloudless row, two cells for the 3x3 around it and the rest of the tile on.
+// Those rows are 0, as this frame's samples there; the full pass would have kept a resampled
+// history there (within 0.002 of 0 where the view moves, unclipped where it stands still), so a
+// view tilting slowly no longer smears the horizon's clouds down into them.
 inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_params,
                                          const CloudTraceOutputs& trace, uint32_t width,
                                          uint32_t height, uint32_t block = 2,

@@ -40,7 +40,13 @@ inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
   ImageHandle sky = graph.create_image(
       "sky", {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   std::function<uint32_t()> split;
-  if (frame) split = [=] { return whole_tiles(first_ground_row(frame->camera, height)); };
+  // Rounded down to a whole tile (a few sky rows more for the ground's pipeline), unless no row
+  // sees ground.
+  if (frame)
+    split = [=] {
+      const uint32_t first = first_ground_row(frame->camera, height);
+      return first >= height ? height : whole_tiles(first);
+    };
   add_row_passes(graph, {"sky", "sky ground", width, height, NIMBUS_TILE, NIMBUS_TILE}, split,
                  [&](PassBuilder& pass, RowPart part) {
                    pass.shader(sky_shader(variant))

@@ -53,8 +53,10 @@ TEST(FrameRows, RowsAboveTheGroundRowAllPointUp) {
 }
 
 TEST(FrameRows, NoRayFromTheCloudlessRowOnMeetsTheCloudLayer) {
-  for (float pitch : {-60.0f, -20.0f, -2.0f, 0.0f, 5.0f, 20.0f, 45.0f}) {
-    for (float altitude : {2.0f, 500.0f, 1000.0f}) {
+  // Under the layer, in it and above it (6 km: at a pitch of 28.5 degrees only the rays at the
+  // middle of the bottom row meet the cloud tops, which judging a row by its ends would miss).
+  for (float pitch : {-60.0f, -20.0f, -2.0f, 0.0f, 5.0f, 20.0f, 28.5f, 45.0f}) {
+    for (float altitude : {2.0f, 500.0f, 1000.0f, 3000.0f, 6000.0f}) {
       const gpu::FrameParams p = frame_of(pitch, altitude, kW, kH);
       const uint32_t first = first_cloudless_row(p, kH);
       for (uint32_t y = first; y < kH; ++y)
@@ -83,9 +85,9 @@ TEST(FrameRows, TheDefaultViewClearsItsGround) {
 TEST(FrameRows, ACameraInOrAboveTheLayerSplitsNothing) {
   const Scene scene = default_scene();
   const float inside = (scene.clouds.bottom_km + scene.clouds.top_km) * 0.5f * 1000.0f;
-  const float above = scene.clouds.top_km * 1000.0f + 2000.0f;
+  const float above = scene.clouds.top_km * 1000.0f + 1500.0f;
   for (float altitude : {inside, above})
-    for (float pitch : {-60.0f, 0.0f})
+    for (float pitch : {-60.0f, 0.0f, 28.5f})
       EXPECT_EQ(first_cloudless_row(frame_of(pitch, altitude, kW, kH), kH), kH)
           << "altitude " << altitude << ", pitch " << pitch;
 }

@@ -154,7 +154,7 @@ TEST_P(Block, WindMovingCloudEdgesLeaveNoTrail) {
   std::printf("wind 150 m/frame, block %d: %zu clear-sky pixels, %.2f%% show a trail\n", GetParam(),
               clear_pixels, 100.0 * fraction);
   ASSERT_GT(clear_pixels, size_t(W * H / 10)) << "the test view needs clear sky";
-  // Block 2: 0.12% measured; block 4: 1.15% (its clip box spans 12 pixels, so an edge that moved
+  // Block 2: 0.34% measured; block 4: 0.84% (its clip box spans 12 pixels, so an edge that moved
   // keeps some of its old colour near it).
   EXPECT_LT(fraction, GetParam() == 4 ? 0.02 : 0.01);
 }

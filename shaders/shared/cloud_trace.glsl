@@ -11,7 +11,8 @@ layout(set = 0, binding = 1) uniform sampler3D base_noise;
 layout(set = 0, binding = 2) uniform sampler3D detail_noise;
 layout(set = 0, binding = 3) uniform sampler2D noise_2d;
 layout(set = 0, binding = 4) uniform sampler2D weather_map;
-// Read-write, as the two below: the clear's dispatch adds its rows to what the march's began.
+// Read-write, as depth_out (binding 8): the clear's dispatch adds its rows to what the march's
+// began.
 layout(set = 0, binding = 5, rgba16f) uniform image2D cloud_out;
 layout(set = 0, binding = 6, rgba16f) uniform image2D debug_out;
 layout(set = 0, binding = 7) buffer Counters { CloudCounters counters; };
@@ -217,8 +218,9 @@ float ray_start_dither(uvec2 cell) {
 // k_shadowed_transmittance, the step's light reaches the viewer through at most that much, and a
 // lit step takes the optical depth toward the sun of the lit step before it, its own cone
 // marched only every k_shadowed_cone_every-th step of a run of lit steps. The default frame: 10%
-// fewer loop passes (640x360), PSNR against the converged reference within 0.2 dB (320x180).
-// Every 4th below 0.3, or every 8th below 0.2, lost 0.7-1.4 dB; every 2nd step everywhere 9 dB.
+// fewer loop passes (640x360), PSNR against the converged reference within 0.1 dB (320x180).
+// Every 2nd step below 0.3 lost 0.2 dB, every 4th below 0.3 1.4 dB, every 8th below 0.2 0.7-1.1
+// dB, every 2nd step everywhere 9 dB.
 const float k_shadowed_transmittance = 0.15;
 const int k_shadowed_cone_every = 4;
 // Does a lit step at transmittance `transmittance`, the `run`-th of consecutive lit steps (0 the
@@ -417,8 +419,8 @@ void main() {
   // An early-terminated ray stands for the whole cloud behind its end: the light it would still
   // have gathered is taken to be like the light so far (premultiplied colour / (1 - T)), as if
   // the cloud went on the same (march.end_transmittance 0.05 instead of 0.01: 11% less trace
-  // at 1280x720, PSNR against the converged reference -0.5 to +0.7 dB, 320x180; without the
-  // extrapolation 0.4 dB lower). Then, and below 1% in any ray, the cloud hides the background:
+  // at 1280x720, PSNR against the converged reference -0.5 to +0.7 dB, 320x180; at 0.03 the
+  // extrapolation was worth 0.4-0.5 dB). Then, and below 1% in any ray, the cloud hides the background:
   // else the sun's disc, thousands of times the sky, shines through an overcast as a white dot.
   if (transmittance < end_transmittance) color /= 1.0 - transmittance;
   if (transmittance < max(end_transmittance, 0.01)) transmittance = 0.0;

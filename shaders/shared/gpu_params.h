@@ -484,8 +484,9 @@ struct CloudCounters {
 };
 NIMBUS_SIZE(CloudCounters, 32)
 
-// sky.comp and reproject.comp: the first row of the frame this dispatch draws (passes/frame_rows.h:
-// the rows on either side of the horizon are drawn by two pipelines).
+// sky*.comp, clouds*.comp and reproject.comp: the first row of the frame (or of the trace's cells)
+// this dispatch draws (passes/frame_rows.h: the rows on either side of the horizon are drawn by
+// two pipelines).
 struct DispatchRows {
   uint first_row;
   uint pad0;
