@@ -55,12 +55,19 @@ TEST(PassTimer, PassesAddUpToTheFrameAndTheFrameToTheWallClock) {
     EXPECT_LE(f.gpu_ms, r.wall_ms[i] * 1.05 + 0.5) << "frame " << f.frame;
     EXPECT_GE(f.gpu_ms, r.wall_ms[i] * 0.5) << "frame " << f.frame;
   }
-  // The cloud trace is the expensive pass.
+  // The cloud trace is the expensive pass: dearer than any other. Not a fixed share of the
+  // frame: at 160x90 the fixed-size passes weigh (the sky-view LUT took a fifth of it, the trace
+  // 39%, in the sanitizer build on a busy machine).
   auto rows = summarize(r);
   auto trace = std::find_if(rows.begin(), rows.end(),
                             [](const PassSummary& s) { return s.name == "cloud trace"; });
   ASSERT_NE(trace, rows.end());
-  EXPECT_GT(trace->share, 0.5);
+  for (const PassSummary& s : rows) {
+    if (s.name != trace->name && s.name != "frame") {
+      EXPECT_GT(trace->share, s.share) << s.name;
+    }
+  }
+  EXPECT_GT(trace->share, 0.25);
   EXPECT_LE(trace->share, 1.0);
   std::printf("%s", pass_table(r).c_str());
 }
