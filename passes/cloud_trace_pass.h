@@ -44,6 +44,10 @@ struct CloudTraceSwitches {
   bool profiles = false;    // clouds.profiles names a table (the profile LUT is sampled)
   bool flat_bases = false;  // tests: without the base-darkening term (the reference's tests)
 };
+// The start of both trace passes' names ("cloud trace (quarter)", "cloud trace clear
+// (quarter)"): `nimbus bench` times the passes that start with it.
+inline constexpr const char* k_cloud_trace_pass = "cloud trace";
+
 inline CloudTraceOutputs add_cloud_trace_pass(
     RenderGraph& graph, BufferHandle frame_params, const CloudTextureHandles& textures,
     BufferHandle counters, std::optional<ImageHandle> light_volume,
@@ -66,8 +70,8 @@ inline CloudTraceOutputs add_cloud_trace_pass(
       return (cells + NIMBUS_TRACE_GROUP_Y - 1) / NIMBUS_TRACE_GROUP_Y * NIMBUS_TRACE_GROUP_Y;
     };
   add_row_passes(graph,
-                 {"cloud trace" + suffix, "cloud trace clear" + suffix, w, h, NIMBUS_TRACE_GROUP_X,
-                  NIMBUS_TRACE_GROUP_Y},
+                 {k_cloud_trace_pass + suffix, k_cloud_trace_pass + (" clear" + suffix), w, h,
+                  NIMBUS_TRACE_GROUP_X, NIMBUS_TRACE_GROUP_Y},
                  split, [&](PassBuilder& pass, RowPart part) {
                    pass.shader(light_volume ? "clouds_light_volume" : "clouds")
                        .specialise(0, switches.flags)

@@ -1,7 +1,8 @@
-// The fetch-rate probe (fetch_probe.comp): how many trilinear 3D fetches per second the device
-// does from a volume like the base noise, against which `nimbus bench` puts the cloud pass's
-// achieved fetch rate. Not part of any frame: bench builds a graph of its own for it.
-// One pass a file, header only; docs/adding-a-pass.md walks through a new one.
+// The fetch-rate probes (fetch_probe.comp, fetch_probe_2d.comp): how many trilinear 3D fetches
+// per second the device does from a volume like the base noise, against which `nimbus bench`
+// puts the cloud pass's achieved fetch rate, and how many bilinear 2D fetches from a texture like
+// the curl map, which price the pass's 2D fetches. Not part of any frame: bench builds a graph of
+// its own for it. One pass a file, header only; docs/adding-a-pass.md walks through a new one.
 #pragma once
 
 #include <cmath>
@@ -38,19 +39,36 @@ inline gpu::FetchProbeParams fetch_probe_params(uint32_t width, uint32_t height,
   return p;
 }
 
-// The probe pass `name` over `volume` (sampled with linear filtering, repeating, as the cloud
-// pass samples the noise); its per-invocation sums go into a buffer kept as an output, so
-// nothing culls or drops the fetches.
+// The 2D probe's walks over a texture of `texels` a side: the 3D walks' spacing and step length
+// in texels, in the plane (the march's weather and curl lookups move about as far per step).
+inline gpu::FetchProbeParams fetch_probe_2d_params(uint32_t width, uint32_t height,
+                                                   uint32_t texels) {
+  const float texel = 1.0f / float(texels);
+  const float dx = 0.3f, dy = 0.6f;
+  const float norm = 0.7f * texel / std::sqrt(dx * dx + dy * dy);
+  gpu::FetchProbeParams p{};
+  p.step = {dx * norm, dy * norm, 0.0f, 0.0f};
+  p.spacing = {0.25f * texel, 0.25f * texel};
+  p.width = width;
+  p.height = height;
+  p.fetches = k_fetch_probe_fetches;
+  return p;
+}
+
+// The probe pass `name` over `texture` (sampled with linear filtering, repeating, as the cloud
+// pass samples the noise and the maps): fetch_probe.comp for a volume, fetch_probe_2d.comp for a
+// 2D texture. Its per-invocation sums go into a buffer kept as an output, so nothing culls or
+// drops the fetches.
 inline BufferHandle add_fetch_probe_pass(RenderGraph& graph, const std::string& name,
-                                         ImageHandle volume, const gpu::FetchProbeParams& p) {
+                                         ImageHandle texture, const gpu::FetchProbeParams& p) {
   BufferHandle sums =
       graph.create_buffer(name + " sums", {VkDeviceSize(p.width) * p.height * sizeof(float)});
   graph.mark_output(sums);
   graph.add_pass(name)
-      .shader("fetch_probe")
+      .shader(graph.resource(texture.index).image.is_3d() ? "fetch_probe" : "fetch_probe_2d")
       .push<gpu::FetchProbeParams>()
-      .sampled_read(volume, SamplerKind::LinearRepeat)  // binding 0
-      .storage_write(sums)                              // binding 1
+      .sampled_read(texture, SamplerKind::LinearRepeat)  // binding 0
+      .storage_write(sums)                               // binding 1
       .execute([=](PassContext& ctx) {
         ctx.dispatch(p, PassContext::groups(p.width, NIMBUS_TILE),
                      PassContext::groups(p.height, NIMBUS_TILE));

@@ -22,6 +22,9 @@ inline LightVolumeSize light_volume_size(uint32_t width, uint32_t height) {
   return {across, 16};
 }
 
+// The pass's name: `nimbus bench` times it with the trace, as both add to the work counters.
+inline constexpr const char* k_light_volume_pass = "light volume";
+
 // Writes the light volume and adds the cones it evaluated to `counters` (cleared before).
 inline ImageHandle add_light_volume_pass(RenderGraph& graph, BufferHandle frame_params,
                                          const CloudTextureHandles& textures, BufferHandle counters,
@@ -31,7 +34,7 @@ inline ImageHandle add_light_volume_pass(RenderGraph& graph, BufferHandle frame_
                        .depth = size.across,
                        .format = VK_FORMAT_R32_SFLOAT};
   ImageHandle volume = graph.create_image("light volume", desc);
-  graph.add_pass("light volume")
+  graph.add_pass(k_light_volume_pass)
       .shader("light_volume")
       .uniform_read(frame_params)
       .sampled_read(textures.base, SamplerKind::LinearRepeat)
@@ -42,8 +45,9 @@ inline ImageHandle add_light_volume_pass(RenderGraph& graph, BufferHandle frame_
       .storage_read_write(counters)
       .sampled_read(textures.profiles)
       .execute([=](PassContext& ctx) {
-        ctx.dispatch(PassContext::groups(desc.width, 4), PassContext::groups(desc.height, 4),
-                     PassContext::groups(desc.depth, 4));
+        ctx.dispatch(PassContext::groups(desc.width, NIMBUS_VOLUME_GROUP_X),
+                     PassContext::groups(desc.height, NIMBUS_VOLUME_GROUP_Y),
+                     PassContext::groups(desc.depth, NIMBUS_VOLUME_GROUP_Z));
       });
   return volume;
 }

@@ -20,16 +20,17 @@ inline ImageHandle add_bake(RenderGraph& graph, const char* shader, const std::s
                           std::to_string(desc.depth) + " mips " + std::to_string(desc.mip_levels) +
                           " " + format_name(desc.format);
   ImageHandle image = graph.create_persistent_image(name, desc, key);
-  const uint32_t local = desc.is_3d() ? 4 : 8;
+  const bool volume = desc.is_3d();
   graph.add_pass(std::string("bake ") + graph.resource(image.index).name)
       .shader(shader)
       .push<gpu::NoiseBakeParams>()
       .storage_write(image, Mip{0})
       .execute([=](PassContext& ctx) {
         gpu::NoiseBakeParams p{desc.width, seed};
-        ctx.dispatch(p, PassContext::groups(desc.width, local),
-                     PassContext::groups(desc.height, local),
-                     desc.is_3d() ? PassContext::groups(desc.depth, local) : 1);
+        ctx.dispatch(p,
+                     PassContext::groups(desc.width, volume ? NIMBUS_VOLUME_GROUP_X : NIMBUS_TILE),
+                     PassContext::groups(desc.height, volume ? NIMBUS_VOLUME_GROUP_Y : NIMBUS_TILE),
+                     volume ? PassContext::groups(desc.depth, NIMBUS_VOLUME_GROUP_Z) : 1);
       });
   return image;
 }
@@ -47,8 +48,9 @@ inline void add_mip_chain(RenderGraph& graph, ImageHandle image) {
         .storage_read(image, Mip{level - 1})
         .storage_write(image, Mip{level})
         .execute([=](PassContext& ctx) {
-          ctx.dispatch(p, PassContext::groups(p.size_x, 4), PassContext::groups(p.size_y, 4),
-                       PassContext::groups(p.size_z, 4));
+          ctx.dispatch(p, PassContext::groups(p.size_x, NIMBUS_VOLUME_GROUP_X),
+                       PassContext::groups(p.size_y, NIMBUS_VOLUME_GROUP_Y),
+                       PassContext::groups(p.size_z, NIMBUS_VOLUME_GROUP_Z));
         });
   }
 }

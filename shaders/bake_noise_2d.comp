@@ -4,7 +4,7 @@
 #include "shared/gpu_params.h"
 #include "shared/noise.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
 layout(set = 0, binding = 0, rgba8) uniform writeonly image2D texture2d;
 layout(push_constant) uniform Push { NoiseBakeParams p; };
 

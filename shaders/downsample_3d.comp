@@ -3,7 +3,8 @@
 // samples coarser levels as it goes.   [6.6]
 #include "shared/gpu_params.h"
 
-layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
+layout(local_size_x = NIMBUS_VOLUME_GROUP_X, local_size_y = NIMBUS_VOLUME_GROUP_Y,
+       local_size_z = NIMBUS_VOLUME_GROUP_Z) in;
 layout(set = 0, binding = 0, rgba8) uniform readonly image3D source;       // level - 1
 layout(set = 0, binding = 1, rgba8) uniform writeonly image3D destination;  // level
 layout(push_constant) uniform Push { DownsampleParams p; };

@@ -7,7 +7,8 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #include "shared/gpu_params.h"
 
-layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
+layout(local_size_x = NIMBUS_VOLUME_GROUP_X, local_size_y = NIMBUS_VOLUME_GROUP_Y,
+       local_size_z = NIMBUS_VOLUME_GROUP_Z) in;
 layout(set = 0, binding = 0) uniform Frame { FrameParams f; };
 layout(set = 0, binding = 1) uniform sampler3D base_noise;
 layout(set = 0, binding = 2) uniform sampler3D detail_noise;

@@ -8,8 +8,11 @@ namespace nimbus {
 namespace {
 
 TEST(BenchReport, FractionIsTheCloudPassRateOverTheFastestProbe) {
-  FetchProbeResult probe{
-      .coherent = {1'000'000, 20.0}, .cached = {1'000'000, 10.0}, .random = {1'000'000, 40.0}};
+  FetchProbeResult probe{.coherent = {1'000'000, 20.0},
+                         .cached = {1'000'000, 10.0},
+                         .random = {1'000'000, 40.0},
+                         .plane = {1'000'000, 5.0},
+                         .plane_texture = "256x256 rgba8"};
   EXPECT_DOUBLE_EQ(probe.coherent.per_second(), 5e7);
   EXPECT_DOUBLE_EQ(probe.random.per_second(), 2.5e7);
   EXPECT_DOUBLE_EQ(probe.limit(), 1e8);  // the fastest variant
@@ -18,14 +21,21 @@ TEST(BenchReport, FractionIsTheCloudPassRateOverTheFastestProbe) {
   c.density_samples = 1000;
   c.cheap_samples = 500;
   c.light_samples = 300;
-  FetchRate r = fetch_rate(c, 5.0, probe);  // 2500 3D fetches in 5 ms: 5e5 a second
-  EXPECT_EQ(r.fetches_3d, 2500u);
+  c.volume_samples = 500;
+  FetchRate r = fetch_rate(c, 5.0, probe);  // 3000 3D fetches in 5 ms: 6e5 a second
+  EXPECT_EQ(r.fetches_3d, 3000u);
   EXPECT_EQ(r.fetches_2d, 1400u);
-  EXPECT_DOUBLE_EQ(r.per_second, 5e5);
-  EXPECT_DOUBLE_EQ(r.fraction, 5e-3);
+  EXPECT_DOUBLE_EQ(r.per_second, 6e5);
+  EXPECT_DOUBLE_EQ(r.fraction, 6e-3);
+  // 3000 fetches at 1e8/s (30 us) and 1400 at 2e8/s (7 us) of 5 ms: 0.74%.
+  EXPECT_DOUBLE_EQ(r.fetch_time_share, (3000 / 1e8 + 1400 / 2e8) / 5e-3);
   FetchRateTable table{{"all"}, {"horizon"}, {{r}}};
   const std::string md = fetch_rate_markdown(probe, table);
-  EXPECT_NE(md.find("| all | horizon | 5.00 | 2500 | 1400 | 500 k | 0.5% |"), std::string::npos)
+  EXPECT_NE(md.find("| all | horizon | 5.00 | 3000 | 1400 | 600 k | 0.6% | 0.7% |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 2D: coherent walks, level 0 (256x256 rgba8) | 1000000 | 5.000 | 200 M |"),
+            std::string::npos)
       << md;
   EXPECT_NE(md.find("| 10.000 | 100 M |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 20.000 | 50 M |"), std::string::npos) << md;
@@ -40,9 +50,10 @@ TEST(BenchReport, PassMedianSumsThePassesOfAPrefixPerFrame) {
                 {2, "cloud trace extra", 0, 1.0, 0}};
     p.frames.push_back(f);
   }
-  EXPECT_DOUBLE_EQ(pass_median_ms(p, "cloud trace"), 3.0);  // median of 4, 2, 3
-  EXPECT_DOUBLE_EQ(pass_median_ms(p, "sky"), 9.0);
-  EXPECT_DOUBLE_EQ(pass_median_ms(p, "no such pass"), 0.0);
+  EXPECT_DOUBLE_EQ(pass_median_ms(p, {"cloud trace"}), 3.0);  // median of 4, 2, 3
+  EXPECT_DOUBLE_EQ(pass_median_ms(p, {"sky"}), 9.0);
+  EXPECT_DOUBLE_EQ(pass_median_ms(p, {"cloud trace", "sky"}), 12.0);  // 13, 11, 12
+  EXPECT_DOUBLE_EQ(pass_median_ms(p, {"no such pass"}), 0.0);
 }
 
 TEST(BenchReport, MemoryTableRowsAddUp) {

@@ -83,12 +83,18 @@ TEST(BenchFetchRate, ProbeIsPlausibleAndEveryFractionFollowsFromItsCounters) {
     counters.density_samples = uint32_t(num(row, "density_samples"));
     counters.cheap_samples = uint32_t(num(row, "cheap_samples"));
     counters.light_samples = uint32_t(num(row, "light_samples"));
+    counters.volume_samples = uint32_t(num(row, "volume_samples"));
     const double fetches_3d = num(row, "fetches_3d"), fetches_2d = num(row, "fetches_2d");
     EXPECT_EQ(fetches_3d, double(cloud_fetches_3d(counters)));
     EXPECT_EQ(fetches_2d, double(cloud_fetches_2d(counters)));
     // The same sums written out: every full sample fetches base and detail, every cheap one
-    // the base; the weather map once per step and light sample, the curl once per full sample.
-    EXPECT_EQ(fetches_3d, 2.0 * counters.density_samples + counters.cheap_samples);
+    // the base, every light-volume read the volume; the weather map once per step and light
+    // sample, the curl once per full sample.
+    EXPECT_EQ(fetches_3d,
+              2.0 * counters.density_samples + counters.cheap_samples + counters.volume_samples);
+    const bool light_volume =
+        row.at("configuration") == "light volume" || row.at("configuration").rfind("all", 0) == 0;
+    EXPECT_EQ(counters.volume_samples > 0, light_volume) << "read only with optimise.light_volume";
     EXPECT_EQ(fetches_2d,
               double(counters.density_samples) + counters.steps + counters.light_samples);
     const double cloud_ms = num(row, "cloud_ms");
@@ -97,6 +103,13 @@ TEST(BenchFetchRate, ProbeIsPlausibleAndEveryFractionFollowsFromItsCounters) {
     const double per_s = fetches_3d / (cloud_ms * 1e-3);
     EXPECT_NEAR(num(row, "fetches_3d_per_s"), per_s, 1e-4 * per_s);
     EXPECT_NEAR(num(row, "fraction_of_probe"), per_s / probe, 1e-4 * per_s / probe);
+    // The fetch-time share prices the 2D fetches at the 2D probe's rate.
+    const double probe_2d = num(row, "probe_2d_per_s");
+    EXPECT_GT(probe_2d, 1e6);
+    EXPECT_LT(probe_2d, 1e13);
+    const double share = (fetches_3d / probe + fetches_2d / probe_2d) / (cloud_ms * 1e-3);
+    EXPECT_NEAR(num(row, "fetch_time_share"), share, 1e-4 * share);
+    EXPECT_GT(num(row, "fetch_time_share"), num(row, "fraction_of_probe"));
   }
 
   auto memory = read_csv(dir / "memory.csv");

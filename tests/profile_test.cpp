@@ -193,14 +193,15 @@ TEST(BenchCommand, WritesTheTablesAndTheChart) {
       << output;
   auto csv = lines(dir / "bench.csv");
   ASSERT_EQ(csv.size(), 1u + 10 * 3);  // none, 7 switches alone, all but reprojection, all
-  // The columns after light_samples are the fetch rate's (bench_test.cpp checks them).
+  // The columns after volume_samples are the fetch rate's (bench_test.cpp checks them).
   EXPECT_EQ(csv[0],
             "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,light_"
-            "samples,cloud_ms,fetches_3d,fetches_2d,fetches_3d_per_s,probe_3d_per_s,probe_"
-            "coherent_3d_per_s,probe_cached_3d_per_s,probe_random_3d_per_s,fraction_of_probe");
+            "samples,volume_samples,cloud_ms,fetches_3d,fetches_2d,fetches_3d_per_s,probe_3d_per_s,"
+            "probe_coherent_3d_per_s,probe_cached_3d_per_s,probe_random_3d_per_s,fraction_of_"
+            "probe,probe_2d_per_s,fetch_time_share");
   for (size_t i = 1; i < csv.size(); ++i) {
     std::vector<std::string> cells = split_csv(csv[i]);
-    ASSERT_EQ(cells.size(), 19u) << csv[i];
+    ASSERT_EQ(cells.size(), 22u) << csv[i];
     const double gpu_ms = std::stod(cells[2]), fps = std::stod(cells[3]),
                  speedup = std::stod(cells[4]);
     EXPECT_TRUE(std::isfinite(gpu_ms) && gpu_ms > 0.0) << csv[i];

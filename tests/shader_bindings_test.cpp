@@ -88,6 +88,8 @@ TEST(ShaderBindings, ReflectionGivesBindingsTypesAndPushConstantSizes) {
   EXPECT_TRUE(parse_reflection(shaders::reflection("downsample_3d")).bindings[0].readonly);
   EXPECT_EQ(parse_reflection(shaders::reflection("fetch_probe")).push_constant_bytes,
             sizeof(gpu::FetchProbeParams));
+  EXPECT_EQ(parse_reflection(shaders::reflection("fetch_probe_2d")).push_constant_bytes,
+            sizeof(gpu::FetchProbeParams));
   EXPECT_EQ(parse_reflection(shaders::reflection("atmosphere_transmittance")).push_constant_bytes,
             sizeof(gpu::AtmosphereParams));
 }
@@ -133,8 +135,8 @@ TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
         EXPECT_EQ(check_shaders(graph, &shaders::reflection), with_shader);
         EXPECT_EQ(graph.find_pass(temporal ? "reprojection" : "accumulate") >= 0, true);
       }
-  // The graph `nimbus bench` measures the device's fetch rate with: both probe variants over the
-  // base noise.
+  // The graph `nimbus bench` measures the device's fetch rate with: the 3D probe's variants over
+  // the base noise, the 2D probe over the curl map.
   {
     RenderGraph graph;
     CloudTextureHandles textures;
@@ -145,6 +147,8 @@ TEST(ShaderBindings, EveryPassOfTheRealFrameGraphMatchesItsShader) {
                          fetch_probe_params(16, 8, false, 128, 2.0f));
     add_fetch_probe_pass(graph, "fetch probe (random)", textures.base,
                          fetch_probe_params(16, 8, true, 128));
+    add_fetch_probe_pass(graph, "fetch probe (2D)", textures.noise2d,
+                         fetch_probe_2d_params(16, 8, 256));
     EXPECT_EQ(check_shaders(graph, &shaders::reflection), graph.passes().size());
     for (const PassDecl& pass : graph.passes()) used.insert(pass.shader);
   }

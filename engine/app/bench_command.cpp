@@ -14,6 +14,8 @@
 #include "app/fetch_probe.h"
 #include "app/progress.h"
 #include "io/atomic_file.h"
+#include "passes/cloud_trace_pass.h"
+#include "passes/light_volume_pass.h"
 #include "renderer/frame_params.h"
 #include "renderer/renderer.h"
 #include "timing/bench_report.h"
@@ -78,7 +80,7 @@ void check_overrides(const std::vector<std::string>& sets) {
 
 struct Cell {
   double ms = 0;
-  double cloud_ms = 0;  // the cloud pass, same frames
+  double cloud_ms = 0;  // the cloud passes (the trace and the light volume), same frames
   gpu::CloudCounters counters{};
 };
 
@@ -196,7 +198,8 @@ int run_bench(const BenchOptions& options) {
         for (const FrameTiming& f : r.frames) ms.push_back(f.gpu_ms);
         double cell_ms = median(ms);
         if (round == 0 || cell_ms < table[c][v].ms)
-          table[c][v] = {cell_ms, pass_median_ms(r, "cloud trace"), r.counters};
+          table[c][v] = {cell_ms, pass_median_ms(r, {k_cloud_trace_pass, k_light_volume_pass}),
+                         r.counters};
         device = r.device;
         driver = r.driver;
         progress(++done, total);
@@ -240,9 +243,10 @@ int run_bench(const BenchOptions& options) {
   md << "| configuration |";
   for (const char* t : k_view_titles) md << " " << t << " ms | FPS | x |";
   md << "\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  csv << "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,light_"
-         "samples,cloud_ms,fetches_3d,fetches_2d,fetches_3d_per_s,probe_3d_per_s,probe_coherent_3d_"
-         "per_s,probe_cached_3d_per_s,probe_random_3d_per_s,fraction_of_probe\n";
+  csv << "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,"
+         "light_samples,volume_samples,cloud_ms,fetches_3d,fetches_2d,fetches_3d_per_s,"
+         "probe_3d_per_s,probe_coherent_3d_per_s,probe_cached_3d_per_s,probe_random_3d_per_s,"
+         "fraction_of_probe,probe_2d_per_s,fetch_time_share\n";
   for (size_t c = 0; c < table.size(); ++c) {
     md << "| " << configs()[c].name << " |";
     for (int v = 0; v < 3; ++v) {
@@ -253,25 +257,26 @@ int run_bench(const BenchOptions& options) {
       csv << '"' << configs()[c].name << "\"," << k_views[v] << "," << cell.ms << ","
           << 1000.0 / cell.ms << "," << speedup << "," << cell.counters.rays << ","
           << cell.counters.steps << "," << cell.counters.density_samples << ","
-          << cell.counters.cheap_samples << "," << cell.counters.light_samples;
+          << cell.counters.cheap_samples << "," << cell.counters.light_samples << ","
+          << cell.counters.volume_samples;
       const FetchRate& f = fetches.cells[c][v];
       csv << "," << cell.cloud_ms << "," << f.fetches_3d << "," << f.fetches_2d << ","
           << f.per_second << "," << probe.limit() << "," << probe.coherent.per_second() << ","
           << probe.cached.per_second() << "," << probe.random.per_second() << "," << f.fraction
-          << "\n";
+          << "," << probe.plane.per_second() << "," << f.fetch_time_share << "\n";
     }
     md << "\n";
   }
-  md << "\n![speed-ups](speedups.svg)\n\n## Work per frame, counted by the cloud pass\n\n"
+  md << "\n![speed-ups](speedups.svg)\n\n## Work per frame, counted by the cloud passes\n\n"
      << "| configuration | view | rays | steps | density samples | cheap samples | light samples "
-        "|\n"
-     << "|---|---|---:|---:|---:|---:|---:|\n";
+        "| light-volume reads |\n"
+     << "|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (size_t c = 0; c < table.size(); ++c)
     for (int v = 0; v < 3; ++v) {
       const auto& k = table[c][v].counters;
       md << "| " << configs()[c].name << " | " << k_view_titles[v] << " | " << k.rays << " | "
          << k.steps << " | " << k.density_samples << " | " << k.cheap_samples << " | "
-         << k.light_samples << " |\n";
+         << k.light_samples << " | " << k.volume_samples << " |\n";
     }
   md << "\n## Cost of each pass by resolution (all optimisations, 40° view)\n\n| pass |";
   for (auto [w, h] : resolutions) md << " " << w << "x" << h << " ms |";

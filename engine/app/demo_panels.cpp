@@ -137,7 +137,8 @@ void draw_timing_section(DemoState& state) {
   const gpu::CloudCounters& c = state.counters;
   ImGui::Text("rays %u, steps %u", c.rays, c.steps);
   ImGui::Text("density samples %u", c.density_samples);
-  ImGui::Text("cheap samples %u, light %u", c.cheap_samples, c.light_samples);
+  ImGui::Text("cheap samples %u, light %u, light volume %u", c.cheap_samples, c.light_samples,
+              c.volume_samples);
 }
 
 void draw_help(float scale, DemoState& state) {

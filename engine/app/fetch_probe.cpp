@@ -19,6 +19,7 @@ constexpr double k_min_probe_ms = 5.0;
 const char* const k_coherent = "fetch probe (coherent)";
 const char* const k_cached = "fetch probe (coherent, level 2)";
 const char* const k_random = "fetch probe (random)";
+const char* const k_plane = "fetch probe (2D)";
 
 }  // namespace
 
@@ -38,6 +39,9 @@ FetchProbeResult measure_fetch_rate(Renderer& renderer, uint32_t frames, uint32_
                          fetch_probe_params(k_probe_width, rows, false, volume.width, 2.0f));
     add_fetch_probe_pass(graph, k_random, textures.base,
                          fetch_probe_params(k_probe_width, rows, true, volume.width));
+    const ImageDesc plane = graph.resource(textures.noise2d.index).image;
+    add_fetch_probe_pass(graph, k_plane, textures.noise2d,
+                         fetch_probe_2d_params(k_probe_width, rows, plane.width));
     FrameRunner& runner = renderer.runner();
     runner.build(std::move(graph), renderer.host_buffers(), {.timing = true});
     ProfileResult timings;
@@ -49,13 +53,17 @@ FetchProbeResult measure_fetch_rate(Renderer& renderer, uint32_t frames, uint32_
     runner.reset();
 
     const uint64_t fetches = uint64_t(k_probe_width) * rows * k_fetch_probe_fetches;
-    result.coherent = {fetches, pass_median_ms(timings, k_coherent)};
-    result.cached = {fetches, pass_median_ms(timings, k_cached)};
-    result.random = {fetches, pass_median_ms(timings, k_random)};
+    result.coherent = {fetches, pass_median_ms(timings, {k_coherent})};
+    result.cached = {fetches, pass_median_ms(timings, {k_cached})};
+    result.random = {fetches, pass_median_ms(timings, {k_random})};
+    result.plane = {fetches, pass_median_ms(timings, {k_plane})};
     result.volume = std::to_string(volume.width) + "x" + std::to_string(volume.height) + "x" +
                     std::to_string(volume.depth) + " " + format_name(volume.format) +
                     ", linear filtering, repeat";
-    const double shortest = std::min({result.coherent.ms, result.cached.ms, result.random.ms});
+    result.plane_texture = std::to_string(plane.width) + "x" + std::to_string(plane.height) + " " +
+                           format_name(plane.format) + ", linear filtering, repeat";
+    const double shortest =
+        std::min({result.coherent.ms, result.cached.ms, result.random.ms, result.plane.ms});
     if (shortest >= k_min_probe_ms || rows >= k_max_rows) break;
     // Grow by a power of two to reach the minimum time, at least doubling.
     uint32_t grow = 2;

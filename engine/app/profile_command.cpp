@@ -37,9 +37,9 @@ int run_profile(const ProfileOptions& options) {
   const gpu::CloudCounters& c = result.counters;
   std::printf(
       "cloud pass work, last frame: %u rays, %u steps, %u density + %u cheap + %u light samples, "
-      "%u loop passes (%.0f%% of the subgroups' lanes busy)\n",
-      c.rays, c.steps, c.density_samples, c.cheap_samples, c.light_samples, c.passes,
-      c.subgroup_passes ? 100.0 * c.passes / c.subgroup_passes : 0.0);
+      "%u light-volume reads, %u loop passes (%.0f%% of the subgroups' lanes busy)\n",
+      c.rays, c.steps, c.density_samples, c.cheap_samples, c.light_samples, c.volume_samples,
+      c.passes, c.subgroup_passes ? 100.0 * c.passes / c.subgroup_passes : 0.0);
   if (!options.csv.empty()) write_timing_csv(options.csv, result);
   if (!options.trace.empty()) write_chrome_trace(options.trace, result, settings);
   return exit_status(context);

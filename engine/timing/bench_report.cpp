@@ -47,16 +47,21 @@ FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
   r.per_second = cloud_ms > 0 ? double(r.fetches_3d) / (cloud_ms * 1e-3) : 0.0;
   const double limit = probe.limit();
   r.fraction = limit > 0 ? r.per_second / limit : 0.0;
+  const double plane = probe.plane.per_second();
+  if (cloud_ms > 0 && limit > 0 && plane > 0)
+    r.fetch_time_share =
+        (double(r.fetches_3d) / limit + double(r.fetches_2d) / plane) / (cloud_ms * 1e-3);
   return r;
 }
 
-double pass_median_ms(const ProfileResult& profile, const std::string& prefix) {
+double pass_median_ms(const ProfileResult& profile, const std::vector<std::string>& prefixes) {
   std::vector<double> per_frame;
   for (const FrameTiming& f : profile.frames) {
     double sum = 0;
     bool found = false;
     for (const PassTiming& p : f.passes)
-      if (p.name.rfind(prefix, 0) == 0) {
+      if (std::any_of(prefixes.begin(), prefixes.end(),
+                      [&](const std::string& prefix) { return p.name.rfind(prefix, 0) == 0; })) {
         sum += p.gpu_ms;
         found = true;
       }
@@ -77,23 +82,28 @@ std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTa
      << "| coherent walks, level 2 (cache-resident) | " << probe.cached.fetches << " | "
      << fmt("%.3f", probe.cached.ms) << " | " << rate(probe.cached.per_second()) << " |\n"
      << "| random positions, level 0 | " << probe.random.fetches << " | "
-     << fmt("%.3f", probe.random.ms) << " | " << rate(probe.random.per_second()) << " |\n\n"
-     << "The device's limit is the fastest of them, " << rate(probe.limit())
+     << fmt("%.3f", probe.random.ms) << " | " << rate(probe.random.per_second()) << " |\n"
+     << "| 2D: coherent walks, level 0 (" << probe.plane_texture << ") | " << probe.plane.fetches
+     << " | " << fmt("%.3f", probe.plane.ms) << " | " << rate(probe.plane.per_second()) << " |\n\n"
+     << "The device's limit is the fastest 3D variant, " << rate(probe.limit())
      << "fetches/s: the cloud pass reads level 0 of the base volume for its march, but its "
         "light cone reads levels 0 to 3 and the detail volume is 32^3, so much of what it "
         "fetches is cache-resident.\n\n"
-     << "The cloud pass's 3D fetches (2 per full density sample, 1 per cheap sample; "
-        "`engine/timing/fetch_counts.h`) per second of its GPU time, as a fraction of the "
-        "device's limit. 2D fetches (weather map, curl) are counted beside them, not in "
-        "the fraction.\n\n"
-     << "| configuration | view | cloud pass ms | 3D fetches | 2D fetches | 3D fetches/s | "
-        "of the probe |\n|---|---|---:|---:|---:|---:|---:|\n";
+     << "The cloud passes' 3D fetches (the trace's and the light volume's: 2 per full density "
+        "sample, 1 per cheap sample, 1 per light-volume read; `engine/timing/fetch_counts.h`) "
+        "per second of their GPU time, as a fraction of the device's limit. Their 2D fetches "
+        "(weather map, curl) are counted beside them, not in the fraction. The fetch-time share "
+        "prices both at the probes' rates: the part of the cloud time the counted fetches would "
+        "take, 100% for a pass that did nothing else.\n\n"
+     << "| configuration | view | cloud passes ms | 3D fetches | 2D fetches | 3D fetches/s | "
+        "of the probe | fetch-time share |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (size_t c = 0; c < table.cells.size(); ++c)
     for (size_t v = 0; v < table.cells[c].size(); ++v) {
       const FetchRate& r = table.cells[c][v];
       md << "| " << table.configurations[c] << " | " << table.views[v] << " | "
          << fmt("%.2f", r.cloud_ms) << " | " << r.fetches_3d << " | " << r.fetches_2d << " | "
-         << rate(r.per_second) << " | " << fmt("%.1f", 100.0 * r.fraction) << "% |\n";
+         << rate(r.per_second) << " | " << fmt("%.1f", 100.0 * r.fraction) << "% | "
+         << fmt("%.1f", 100.0 * r.fetch_time_share) << "% |\n";
     }
   md << "\n![fetch-rate fraction](fetch_fraction.svg)\n";
   return md.str();

@@ -29,23 +29,31 @@ struct FetchProbeResult {
   FetchProbeVariant cached;    // the same walks on level 2 (32^3): cache-resident
   FetchProbeVariant random;    // level 0 at hashed positions: the texture cache rarely helps
   std::string volume;          // what was sampled, e.g. "128x128x128 rgba8, linear, repeat"
-  double limit() const;        // fetches/s of the fastest variant
+  double limit() const;        // fetches/s of the fastest 3D variant
+  // Bilinear 2D fetches along the same walks (fetch_probe_2d.comp, level 0 of a texture like
+  // the weather and curl maps): the price of the cloud pass's 2D fetches.
+  FetchProbeVariant plane;
+  std::string plane_texture;  // e.g. "256x256 rgba8, linear, repeat"
 };
 
 // The cloud pass of one bench cell, against the probe's limit.
 struct FetchRate {
   uint64_t fetches_3d = 0;  // timing/fetch_counts.h
   uint64_t fetches_2d = 0;
-  double cloud_ms = 0;    // median GPU time of the cloud pass
+  double cloud_ms = 0;    // median GPU time of the cloud passes (the trace and the light volume)
   double per_second = 0;  // fetches_3d / cloud time
   double fraction = 0;    // per_second / probe.limit()
+  // The share of the cloud time the counted fetches would take at the probes' rates,
+  // (fetches_3d / limit + fetches_2d / plane rate) / cloud time: 1 would be a pass that does
+  // nothing but fetch.
+  double fetch_time_share = 0;
 };
 FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
                      const FetchProbeResult& probe);
 
-// Median GPU time over the frames of the passes whose name starts with `prefix` (summed per
-// frame, when several do); 0 when none does.
-double pass_median_ms(const ProfileResult& profile, const std::string& prefix);
+// Median GPU time over the frames of the passes whose name starts with one of `prefixes` (summed
+// per frame, when several do); 0 when none does.
+double pass_median_ms(const ProfileResult& profile, const std::vector<std::string>& prefixes);
 
 struct FetchRateTable {
   std::vector<std::string> configurations;
@@ -53,8 +61,8 @@ struct FetchRateTable {
   std::vector<std::vector<FetchRate>> cells;  // [configuration][view]
 };
 
-// "## Fetch rate" of bench.md: the probe's two rates, then per cell the cloud pass's fetches,
-// time, rate and fraction of the probe.
+// "## Fetch rate" of bench.md: the probes' rates, then per cell the cloud passes' fetches,
+// time, rate, fraction of the probe and fetch-time share.
 std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTable& table);
 // Grouped bars of the fraction (percent of the probe), one group per configuration, with the
 // 50% line the speed goal names.

@@ -89,10 +89,11 @@ vec3 through_air(vec3 color, float alpha, vec2 uv, float distance_m, float sunli
 // or with the light volume the first k_cone_near, the rest read from the volume in one trilinear
 // fetch of the cone baked around the camera (light_volume.comp). Two shaders, not a run-time
 // branch: lavapipe runs both sides of a branch, so the cone would cost every step anyway.
+uint n_volume = 0u;  // light-volume reads (CloudCounters.volume_samples)
 #ifdef NIMBUS_LIGHT_VOLUME
 const int k_cone_count = k_cone_near;
 float far_light_depth(vec3 world, float h) {
-  ++n_light;
+  ++n_volume;
   vec3 uvw = light_volume_uvw(world.xz - f.camera.position.xz, h, f.march.max_distance_m,
                               vec3(textureSize(light_volume, 0)));
   return textureLod(light_volume, uvw, 0.0).r;
@@ -440,7 +441,7 @@ void main() {
   uint rays = subgroupAdd(span.y > span.x ? 1u : 0u), steps = subgroupAdd(n_steps),
        density = subgroupAdd(n_density), cheap = subgroupAdd(n_cheap),
        light = subgroupAdd(n_light), passes = subgroupAdd(n_passes),
-       subgroup_passes = subgroupMax(n_passes) * gl_SubgroupSize;
+       subgroup_passes = subgroupMax(n_passes) * gl_SubgroupSize, volume = subgroupAdd(n_volume);
   if (subgroupElect()) {
     atomicAdd(counters.rays, rays);
     atomicAdd(counters.steps, steps);
@@ -449,6 +450,7 @@ void main() {
     atomicAdd(counters.light_samples, light);
     atomicAdd(counters.passes, passes);
     atomicAdd(counters.subgroup_passes, subgroup_passes);
+    atomicAdd(counters.volume_samples, volume);
   }
 }
 #endif

@@ -96,6 +96,14 @@ using uint = uint32_t;
 #define NIMBUS_TRACE_GROUP_Y 8
 #endif
 
+// Workgroup size of every 3D image pass (the light volume, the noise bakes and their mips): a
+// row of 8 along x, 8 rows along y, one slice. lavapipe fills its 8-wide SIMD rows along x, so a
+// 4x4x4 group ran half of its lanes empty: the light volume at 1280x720 (106x16x106 texels)
+// took 35 ms with 4x4x4, 18.2-19.6 ms with 8x8x1, 8x1x8, 16x4x1, 64x1x1 or 8x4x2.
+#define NIMBUS_VOLUME_GROUP_X 8
+#define NIMBUS_VOLUME_GROUP_Y 8
+#define NIMBUS_VOLUME_GROUP_Z 1
+
 // ---- noise baking ------------------------------------------------------------------------
 
 // bake_base_noise.comp, bake_detail_noise.comp, bake_noise_2d.comp: level 0 of a tiling texture.
@@ -115,7 +123,8 @@ struct DownsampleParams {
 NIMBUS_SIZE(DownsampleParams, 16)
 
 // fetch_probe.comp (nimbus bench): `fetches` trilinear fetches per invocation from a 3D volume,
-// along a straight walk (coherent, as a ray march reads) or at hashed positions (random).
+// along a straight walk (coherent, as a ray march reads) or at hashed positions (random);
+// fetch_probe_2d.comp: bilinear ones from a 2D texture along the walk's xy (`random` unused).
 struct FetchProbeParams {
   vec4 step;     // xyz: texture-space step between one walk's fetches; w unused
   vec2 spacing;  // texture-space offset between neighbouring invocations' walks (x, y)
@@ -473,14 +482,16 @@ struct CloudCounters {
   uint steps;            // march iterations
   uint density_samples;  // full density evaluations (with detail noise)
   uint cheap_samples;    // base-only evaluations
-  uint light_samples;    // light-cone samples
+  uint light_samples;    // light-cone samples (each a density or cheap sample, counted there too)
   // Passes through the march loop (one density sample each, clouds.comp; a step and its whole
   // cone with optimise.cheap_lighting off): summed over the invocations, and over the
   // subgroups of the largest count in each, times the subgroup's size. A SIMD device pays for
   // the second; passes / subgroup_passes is the share of its lanes doing work.
   uint passes;
   uint subgroup_passes;
-  uint pad0;
+  // Reads of the light volume by the trace (optimise.light_volume): one trilinear fetch each,
+  // standing for the cone's far samples.
+  uint volume_samples;
 };
 NIMBUS_SIZE(CloudCounters, 32)
 
