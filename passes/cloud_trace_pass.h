@@ -52,7 +52,7 @@ inline CloudTraceOutputs add_cloud_trace_pass(
     RenderGraph& graph, BufferHandle frame_params, const CloudTextureHandles& textures,
     BufferHandle counters, std::optional<ImageHandle> light_volume,
     const CloudAtmosphere& atmosphere, uint32_t width, uint32_t height, uint32_t block,
-    const CloudTraceSwitches& switches, std::shared_ptr<const gpu::FrameParams> frame = nullptr) {
+    const CloudTraceSwitches& switches, std::shared_ptr<const FrameRows> rows = nullptr) {
   const uint32_t w = (width + block - 1) / block, h = (height + block - 1) / block;
   const ImageDesc desc{.width = w, .height = h, .format = VK_FORMAT_R16G16B16A16_SFLOAT};
   const std::string suffix = block == 1 ? "" : block == 2 ? " (quarter)" : " (1/16)";
@@ -64,10 +64,10 @@ inline CloudTraceOutputs add_cloud_trace_pass(
   // Cell row c traces pixel row c * block + (0 .. block - 1): from the first cell row at or past
   // the first cloudless pixel row, rounded up to the workgroup's rows, nothing is marched.
   std::function<uint32_t()> split;
-  if (frame)
+  if (rows)
     split = [=] {
-      const uint32_t cells = (first_cloudless_row(*frame, height) + block - 1) / block;
-      return (cells + NIMBUS_TRACE_GROUP_Y - 1) / NIMBUS_TRACE_GROUP_Y * NIMBUS_TRACE_GROUP_Y;
+      const uint32_t cells = PassContext::groups(rows->first_cloudless_row, block);
+      return PassContext::groups(cells, NIMBUS_TRACE_GROUP_Y) * NIMBUS_TRACE_GROUP_Y;
     };
   add_row_passes(graph,
                  {k_cloud_trace_pass + suffix, k_cloud_trace_pass + (" clear" + suffix), w, h,

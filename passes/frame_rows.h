@@ -69,6 +69,17 @@ inline uint32_t first_cloudless_row(const gpu::FrameParams& p, uint32_t height) 
   return row;
 }
 
+// The two split rows of one frame: computed once per frame from its parameters (frame_graph.cpp,
+// as the frame-params pass makes them) and read by the split passes as they record their
+// dispatches. Before any frame: no row split off (every row sees ground, none is cloudless).
+struct FrameRows {
+  uint32_t first_ground_row = 0;
+  uint32_t first_cloudless_row = 0;
+};
+inline FrameRows frame_rows(const gpu::FrameParams& p, uint32_t height) {
+  return {first_ground_row(p.camera, height), first_cloudless_row(p, height)};
+}
+
 // `rows` rounded down to whole tiles (NIMBUS_TILE rows of workgroup), so that the dispatch above a
 // split ends where the one below begins.
 inline uint32_t whole_tiles(uint32_t rows) {

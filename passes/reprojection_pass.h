@@ -27,17 +27,15 @@ inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_
                                          const CloudTraceOutputs& trace, uint32_t width,
                                          uint32_t height, uint32_t block = 2,
                                          bool lightning = false,
-                                         std::shared_ptr<const gpu::FrameParams> frame = nullptr) {
+                                         std::shared_ptr<const FrameRows> rows = nullptr) {
   ImageHandle history = graph.create_history_image(
       "clouds (reprojected)",
       {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   // A pixel reads the cells of the 3x3 around its own: the reprojection takes two cells (2 x
   // block rows) more, to the next whole tile.
   std::function<uint32_t()> split;
-  if (frame)
-    split = [=] {
-      return whole_tiles(first_cloudless_row(*frame, height) + 2 * block + NIMBUS_TILE - 1);
-    };
+  if (rows)
+    split = [=] { return whole_tiles(rows->first_cloudless_row + 2 * block + NIMBUS_TILE - 1); };
   add_row_passes(graph,
                  {"reprojection", "reprojection clear", width, height, NIMBUS_TILE, NIMBUS_TILE},
                  split, [&](PassBuilder& pass, RowPart part) {

@@ -27,8 +27,8 @@ inline const char* sky_shader(SkyVariant v) {
 
 // Sky, sun disc, ground and cirrus into a new HDR image, from the sky-view LUT
 // (sky_view_pass.h), the transmittance LUT and the sky light at the cloud layer
-// (sky_irradiance_pass.h). With `frame` (the frame's parameters as the frame-params pass last
-// made them) two passes draw it: "sky" the rows above the horizon with a pipeline that has no
+// (sky_irradiance_pass.h). With `rows` (the frame's split rows, frame_rows.h) two passes draw
+// it: "sky" the rows above the horizon with a pipeline that has no
 // ground, "sky ground" the rest with one that has (the ground cost every pixel of the frame:
 // 12 of its 33 ms at 1280x720). Without, one pass draws every row with the ground.
 inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
@@ -36,15 +36,15 @@ inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
                                 const AtmosphereLuts& luts, ImageHandle sky_irradiance,
                                 ImageHandle cloud_shadow_map, uint32_t width, uint32_t height,
                                 SkyVariant variant = {},
-                                std::shared_ptr<const gpu::FrameParams> frame = nullptr) {
+                                std::shared_ptr<const FrameRows> rows = nullptr) {
   ImageHandle sky = graph.create_image(
       "sky", {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   std::function<uint32_t()> split;
   // Rounded down to a whole tile (a few sky rows more for the ground's pipeline), unless no row
   // sees ground.
-  if (frame)
+  if (rows)
     split = [=] {
-      const uint32_t first = first_ground_row(frame->camera, height);
+      const uint32_t first = rows->first_ground_row;
       return first >= height ? height : whole_tiles(first);
     };
   add_row_passes(graph, {"sky", "sky ground", width, height, NIMBUS_TILE, NIMBUS_TILE}, split,

@@ -301,5 +301,20 @@ TEST(PropertyPlan, AccessTableRowsAreTheVulkanValuesTheyName) {
   }
 }
 
+// The names barrier dumps and test failures print: named bits joined by "|", bits without a
+// name as one hex number after them.
+TEST(PropertyPlan, FlagNamesJoinNamedBitsAndShowTheRestInHex) {
+  EXPECT_EQ(stage_names(0), "NONE");
+  EXPECT_EQ(stage_names(VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_HOST_BIT),
+            "COMPUTE|HOST");
+  EXPECT_EQ(
+      access_names(VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT),
+      "STORAGE_READ|STORAGE_WRITE");
+  // VK_ACCESS_2_INDEX_READ_BIT (0x2) and VK_ACCESS_2_SHADER_READ_BIT (0x20) have no name here.
+  EXPECT_EQ(access_names(VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_SHADER_READ_BIT), "0x22");
+  EXPECT_EQ(access_names(VK_ACCESS_2_UNIFORM_READ_BIT | VK_ACCESS_2_SHADER_READ_BIT),
+            "UNIFORM_READ|0x20");
+}
+
 }  // namespace
 }  // namespace nimbus

@@ -1,6 +1,7 @@
 #include "graph/access.h"
 
 #include <array>
+#include <cstdio>
 #include <string>
 
 namespace nimbus {
@@ -90,7 +91,12 @@ std::string join(Flags flags, const std::array<std::pair<Flags, const char*>, N>
       flags &= ~bit;
     }
   }
-  if (flags) out += (out.empty() ? "" : "|") + std::string("0x") + std::to_string(flags);
+  if (flags) {  // bits without a name, in hex
+    char hex[24];
+    std::snprintf(hex, sizeof hex, "0x%llx", static_cast<unsigned long long>(flags));
+    if (!out.empty()) out += "|";
+    out += hex;
+  }
   return out;
 }
 

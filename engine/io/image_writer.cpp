@@ -7,6 +7,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -19,20 +20,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void append_u32(std::vector<uint8_t>& out, uint32_t v) {
-  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<uint8_t>(v >> shift));
-}
-
 // PNG chunk "sRGB" (rendering intent 0, perceptual) inserted after IHDR, which is always the
 // first chunk: 8-byte signature, then length(4) type(4) data(13) crc(4).
 std::vector<uint8_t> with_srgb_chunk(const std::vector<uint8_t>& png) {
   const size_t ihdr_end = 8 + 4 + 4 + 13 + 4;
-  std::vector<uint8_t> chunk;
-  append_u32(chunk, 1);
-  const uint8_t body[] = {'s', 'R', 'G', 'B', 0};
-  chunk.insert(chunk.end(), body, body + 5);
-  append_u32(chunk, static_cast<uint32_t>(crc32(0, body, 5)));
   if (png.size() < ihdr_end) throw IoError("internal: PNG encoder returned a truncated file");
+  const uint8_t body[] = {'s', 'R', 'G', 'B', 0};  // type and data
+  const uint32_t crc = static_cast<uint32_t>(crc32(0, body, 5));
+  // Big-endian length 1, the body, the CRC of the body: a fixed 13 bytes.
+  const std::array<uint8_t, 13> chunk = {0,
+                                         0,
+                                         0,
+                                         1,
+                                         body[0],
+                                         body[1],
+                                         body[2],
+                                         body[3],
+                                         body[4],
+                                         static_cast<uint8_t>(crc >> 24),
+                                         static_cast<uint8_t>(crc >> 16),
+                                         static_cast<uint8_t>(crc >> 8),
+                                         static_cast<uint8_t>(crc)};
   std::vector<uint8_t> out;
   out.reserve(png.size() + chunk.size());
   out.insert(out.end(), png.begin(), png.begin() + ihdr_end);

@@ -36,19 +36,19 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   // a live sky.* edit takes effect when the graph is rebuilt (the demo rebuilds on any edit but
   // the camera's and the time's), never as LUTs of one atmosphere read as another.
   const gpu::AtmosphereParams atmosphere = make_atmosphere_params(scene);
-  // The frame's parameters as the frame-params pass (recorded first) made them, for the passes
-  // whose dispatch follows the camera (their split at the horizon).
-  auto latest = std::make_shared<gpu::FrameParams>();
-  const std::shared_ptr<const gpu::FrameParams> split =
-      settings.split_at_horizon ? latest : nullptr;
+  // The frame's split rows, from its parameters as the frame-params pass (recorded first) makes
+  // them, for the passes whose dispatch follows the camera (their split at the horizon).
+  auto rows =
+      std::make_shared<FrameRows>(FrameRows{.first_ground_row = 0, .first_cloudless_row = h});
+  const std::shared_ptr<const FrameRows> split = settings.split_at_horizon ? rows : nullptr;
   BufferHandle params = add_frame_params_pass(
-      graph, [settings, atmosphere, latest](uint64_t f, const gpu::FrameParams* previous) {
+      graph, [settings, atmosphere, rows](uint64_t f, const gpu::FrameParams* previous) {
         const Scene& now = settings.live ? *settings.live : settings.scene;
         gpu::FrameParams p = make_frame_params(scene_at_frame(now, f), settings.width,
                                                settings.height, f, settings.debug_view);
         p.atmosphere = atmosphere;
         link_previous(p, previous, !now.weather_states.empty());
-        *latest = p;
+        *rows = frame_rows(p, settings.height);
         return p;
       });
   frame.counters = graph.create_buffer("cloud counters", {sizeof(gpu::CloudCounters)});
@@ -72,7 +72,7 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
                                                  temporal ? uint32_t(scene.temporal.block) : 1,
                                                  {.flags = switch_flags(scene),
                                                   .lightning = scene.lightning.enabled,
-                                                  .profiles = !scene.clouds.profiles.empty(),
+                                                  .profiles = names_profiles(scene),
                                                   .flat_bases = settings.flat_bases},
                                                  split);
   ImageHandle clouds =

@@ -162,7 +162,7 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
       scene.sky.model == "preetham" ? NIMBUS_SKY_MODEL_PREETHAM : NIMBUS_SKY_MODEL_ATMOSPHERE;
   // The march's phase normalised as the reference's (renderer/phase_integral.h).
   p.phase_scale = scene.light.normalised_phase ? cloud_phase_scale(scene) : 1.0f;
-  p.profiles = scene.clouds.profiles.empty() ? 0u : 1u;
+  p.profiles = names_profiles(scene) ? 1u : 0u;
   p.keys = make_scene_keys(scene);
   return p;
 }

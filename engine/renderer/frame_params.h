@@ -48,6 +48,11 @@ struct SceneSwitch {
 const std::vector<SceneSwitch>& scene_switches();
 // FrameParams.flags of `scene`: the flag of every switch that is on.
 uint32_t switch_flags(const Scene& scene);
+// Whether `scene` names a genus profile table (clouds.profiles): FrameParams.profiles and the
+// cloud trace's specialisation constant (CloudTraceSwitches.profiles) both follow it.
+inline bool names_profiles(const Scene& scene) {
+  return !scene.clouds.profiles.empty();
+}
 
 // Debug view names in NIMBUS_VIEW_* order (a name's position is its value): for --debug-view
 // ("base-noise") and for menus ("base noise").

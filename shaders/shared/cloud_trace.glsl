@@ -234,15 +234,23 @@ bool reuses_cone(float transmittance, int run) {
 // Passes through the march loop (CloudCounters.passes).
 uint n_passes = 0u;
 
+// What the trace writes for a cell: the cloud (premultiplied colour, alpha), its distance (m; 0
+// without cloud) and the debug view's values (optical depth / 1000 m, transmittance, steps, the
+// largest optical depth toward the sun). A ray that misses the shell writes
+// store_cell(cell, vec4(0.0), 0.0, vec4(0.0, 1.0, 0.0, 0.0)), as the clear pipeline does.
+void store_cell(uvec2 cell, vec4 cloud, float distance_m, vec4 debug) {
+  imageStore(cloud_out, ivec2(cell), cloud);
+  imageStore(depth_out, ivec2(cell), vec4(distance_m));
+  imageStore(debug_out, ivec2(cell), debug);
+}
+
 void main() {
   uvec2 cell = gl_GlobalInvocationID.xy + uvec2(0, rows.first_row);
   uvec2 trace_size =
       (uvec2(f.width, f.height) + f.temporal.trace_scale - 1u) / f.temporal.trace_scale;
   if (cell.x >= trace_size.x || cell.y >= trace_size.y) return;
   if (k_clear) {
-    imageStore(cloud_out, ivec2(cell), vec4(0.0));
-    imageStore(depth_out, ivec2(cell), vec4(0.0));
-    imageStore(debug_out, ivec2(cell), vec4(0.0, 1.0, 0.0, 0.0));
+    store_cell(cell, vec4(0.0), 0.0, vec4(0.0, 1.0, 0.0, 0.0));
     return;
   }
   uvec2 pixel = min(cell * f.temporal.trace_scale +
@@ -433,9 +441,7 @@ void main() {
     color = through_air(color, alpha, (vec2(pixel) + 0.5) / vec2(f.width, f.height), distance_m,
                         sunlight);
   }
-  imageStore(cloud_out, ivec2(cell), vec4(color, alpha));
-  imageStore(depth_out, ivec2(cell), vec4(distance_m));
-  imageStore(debug_out, ivec2(cell),
+  store_cell(cell, vec4(color, alpha), distance_m,
              vec4(debug_density * 1e-3, transmittance, float(n_steps), debug_light));
   // One atomic per subgroup and counter, not per invocation.
   uint rays = subgroupAdd(span.y > span.x ? 1u : 0u), steps = subgroupAdd(n_steps),
