@@ -56,6 +56,23 @@ TEST(InputScript, EventsArriveOnTheirFrames) {
   EXPECT_EQ(s.apply(5, d), std::vector<std::string>{"print panel"});
 }
 
+// The gallery's painter screenshot is made from a script in docs/gallery (README, "The demo"):
+// it still parses, and it still paints (a brush, then a drag with the left button).
+TEST(InputScript, TheGallerysPainterScriptParsesAndPaints) {
+  const InputScript s =
+      InputScript::load(std::string(NIMBUS_SOURCE_DIR) + "/docs/gallery/demo-painter.input");
+  ASSERT_FALSE(s.empty());
+  const auto& e = s.events();
+  const auto brush = std::find_if(
+      e.begin(), e.end(), [](const ScriptEvent& ev) { return ev.text.rfind("brush ", 0) == 0; });
+  const auto press = std::find_if(e.begin(), e.end(), [](const ScriptEvent& ev) {
+    return ev.kind == ScriptEvent::Kind::Button && ev.action == 1;
+  });
+  ASSERT_NE(brush, e.end());
+  ASSERT_NE(press, e.end());
+  EXPECT_LT(brush->frame, press->frame) << "the brush is set before the stroke";
+}
+
 TEST(InputScript, BadLinesNameTheFileAndLine) {
   auto message = [](const std::string& text) {
     try {
