@@ -145,9 +145,11 @@ TEST_P(CloudProfilesBad, IsOneClearError) {
 
 std::string many(int n, bool genera) {
   std::string s;
-  for (int i = 0; i < n; ++i)
-    s += (i ? "," : "") +
-         (genera ? genus("g" + std::to_string(i), i / 100.0f, layer(0.1f)) : point(i / 100.0f, 0));
+  for (int i = 0; i < n; ++i) {
+    if (i) s += ",";
+    s += genera ? genus(std::string("g").append(std::to_string(i)), i / 100.0f, layer(0.1f))
+                : point(i / 100.0f, 0);
+  }
   return s;
 }
 

@@ -173,6 +173,7 @@ TEST(CompareCommand, BadInputExitsTwoWithOneLineNamingIt) {
   write_exr_rgb(dir / "small.exr", k_w / 2, k_h, std::vector<float>(k_w / 2 * k_h * 3, 0.5f));
   { std::ofstream(dir / "junk.exr") << "not an image"; }
   const std::string a = (dir / "a.exr").string();
+  const std::string text_file = (dir / "a.txt").string();
   struct Case {
     std::string args, message;
   } cases[] = {
@@ -181,7 +182,7 @@ TEST(CompareCommand, BadInputExitsTwoWithOneLineNamingIt) {
       {a + " " + (dir / "missing.exr").string(),
        "cannot open image '" + (dir / "missing.exr").string() + "'"},
       {a + " " + (dir / "junk.exr").string(), "cannot read image '" + (dir / "junk.exr").string()},
-      {a + " " + (dir / "a.txt").string(), "'" + (dir / "a.txt").string() + "' is neither"},
+      {a + " " + text_file, "'" + text_file + "' is neither"},
       {a + " " + a + " --diff " + (dir / "no-folder" / "d.png").string(), "--diff: "},
       {a + " " + a + " --diff " + (dir / "d.exr").string(), "must be a .png"},
       {a + " " + a + " --space sideways", "--space"},

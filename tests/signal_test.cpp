@@ -145,7 +145,7 @@ TEST(Signals, TemporariesAreRegisteredOnlyWhileWritten) {
   EXPECT_EQ(nimbus::live_temporaries(), 0) << "a failed write keeps its slot";
   std::vector<int> slots;
   for (int i = 0; i < nimbus::k_live_temporaries; ++i)
-    slots.push_back(nimbus::register_temporary(dir / ("t" + std::to_string(i))));
+    slots.push_back(nimbus::register_temporary(dir / std::string("t").append(std::to_string(i))));
   EXPECT_EQ(nimbus::register_temporary(dir / "one too many"), -1);
   for (int s : slots) nimbus::unregister_temporary(s);
   EXPECT_EQ(nimbus::live_temporaries(), 0);

@@ -169,12 +169,14 @@ TEST_P(Block, SunMovedWithTheCameraStillLeavesNoOldLight) {
   const uint32_t settle = uint32_t(4 * block * block),
                  frames = settle + uint32_t(block * block) + 8;
   std::vector<uint8_t> last;
-  renderer().render({.frame = {.scene = scene, .width = W, .height = H, .live = live},
-                     .frames = frames,
-                     .on_frame = [&](uint32_t f, const RenderResult& r) {
-                       if (f + 1 == settle) live->sun.elevation_deg = 12;  // from 30
-                       last = r.ldr;
-                     }});
+  RenderRequest request{.frame = {.scene = scene, .width = W, .height = H},
+                        .frames = frames,
+                        .on_frame = [&](uint32_t f, const RenderResult& r) {
+                          if (f + 1 == settle) live->sun.elevation_deg = 12;  // from 30
+                          last = r.ldr;
+                        }};
+  request.frame.live = live;
+  renderer().render(request);
   Scene moved = *live;
   auto diff = compare_rgba8(last, reference(moved, frames - 1, 16));
   std::printf("sun 30 -> 12 deg at frame %u, block %d: PSNR %.1f dB at frame %u\n", settle, block,

@@ -63,8 +63,12 @@ TEST(WeatherStates, BadStatesAreOneClearLine) {
   EXPECT_EQ(error_of(R"({"weather_states": [{"at_s": 0, "seed": 2, "seed": 3}]})"),
             "test.json: duplicate key 'weather_states.[].seed'");
   std::string nine = R"({"weather": {"transition_s": 1}, "weather_states": [)";
-  for (int i = 0; i < 9; ++i)
-    nine += (i ? "," : "") + std::string(R"({"at_s": )") + std::to_string(i * 10) + "}";
+  for (int i = 0; i < 9; ++i) {
+    if (i) nine += ",";
+    nine += R"({"at_s": )";
+    nine += std::to_string(i * 10);
+    nine += "}";
+  }
   EXPECT_EQ(error_of(nine + "]}"), "test.json: weather_states lists 9 states; it takes 1 to 8");
 }
 
