@@ -9,7 +9,7 @@
 
 layout(local_size_x = NIMBUS_VOLUME_GROUP_X, local_size_y = NIMBUS_VOLUME_GROUP_Y,
        local_size_z = NIMBUS_VOLUME_GROUP_Z) in;
-layout(set = 0, binding = 0) uniform Frame { FrameParams f; };
+#include "shared/frame_uniform.glsl"
 layout(set = 0, binding = 1) uniform sampler3D base_noise;
 layout(set = 0, binding = 2) uniform sampler3D detail_noise;
 layout(set = 0, binding = 3) uniform sampler2D noise_2d;

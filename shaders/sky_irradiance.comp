@@ -6,7 +6,7 @@
 #include "shared/gpu_params.h"
 
 layout(local_size_x = NIMBUS_TILE, local_size_y = NIMBUS_TILE) in;
-layout(set = 0, binding = 0) uniform Frame { FrameParams f; };
+#include "shared/frame_uniform.glsl"
 layout(set = 0, binding = 1) uniform sampler2D transmittance_lut;
 layout(set = 0, binding = 2) uniform sampler2D multiscatter_lut;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D irradiance_out;

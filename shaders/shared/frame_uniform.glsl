@@ -1,9 +1,7 @@
 // The frame's parameters (FrameParams, gpu_params.h) as `f`: the uniform buffer at set 0,
 // binding 0 (the pass declares it with uniform_read).
 //
-// Included by the cloud trace, the sky, the reprojection, the cloud shadow map, the god rays and
-// the aerial perspective; the sky view LUT, the sky irradiance, the light volume and the
-// reference still declare the block plainly (none of them has grown memory in the soaks).
+// Included by every shader that reads the frame's parameters.
 // A uniform buffer, not a storage buffer: lavapipe (Mesa 22.3) reads a uniform at an offset
 // that is the same for every lane once for all 8 of them, and a storage buffer's value lane by
 // lane. The sky, the reprojection and the cloud shadow map took 2.2-3x as long reading a
