@@ -80,10 +80,14 @@ Reference march(const gpu::FrameParams& f, const Textures& tex, glm::uvec2 pixel
   Reference r;
   if (!(span.y > span.x)) return r;
   const float dt = (span.y - span.x) / f.march.max_steps;  // no adaptive steps
-  // The per-pixel dither of the ray start, no jitter.
-  auto fract = [](float x) { return x - std::floor(x); };
-  const float dither =
-      fract(52.9829189f * fract(glm::dot(glm::vec2(pixel), glm::vec2(0.06711056f, 0.00583715f))));
+  // The ray-start dither of the pixel's cell, no jitter (temporal off: the cell is the pixel and
+  // the cycle one frame long): white noise from the integer hash the shader's ray_start_dither
+  // takes (Wellons' lowbias32 finaliser), written out again here.
+  uint32_t h = uint32_t(pixel.x) * 1973u + uint32_t(pixel.y) * 9277u + 26699u;
+  h = (h ^ (h >> 16)) * 0x7feb352du;
+  h = (h ^ (h >> 15)) * 0x846ca68bu;
+  h ^= h >> 16;
+  const float dither = float(h >> 8) * (1.0f / 16777216.0f);
   for (int i = 0; i < int(f.march.max_steps); ++i) {
     const float t = span.x + (float(i) + dither) * dt;
     if (t >= span.y) break;

@@ -202,17 +202,24 @@ void empty_space_step(float base, float dt, float span_start, inout float t, ino
 }
 
 // The ray's start within its first step, in [0, 1) steps, before the frame's jitter.   [8.3]
-// Interleaved gradient noise (Jimenez 2014) of the traced cell, not of the pixel: its pattern
-// spreads the offsets of neighbouring rays evenly only on a unit grid, and a frame traces one
-// pixel of every block x block square. On that sparse grid the pixel's noise folded into
-// diagonal stripes that the fewer default steps left visible (a fine hatching over the 8-frame
-// default render). Each of the block^2 positions a frame traces in turn adds its share of a step
-// (f.frame's position in the cycle / block^2), so the rays of one square start a quarter step
-// apart (block 2), and a pixel's own samples still cover the step evenly through the jitter.
+// White noise per traced cell: an integer hash of the cell (Wellons' "lowbias32" finaliser),
+// uncorrelated between any two cells. Each of the block^2 positions a frame traces in turn adds
+// its share of a step (f.frame's position in the cycle / block^2), so the rays of one square
+// start a quarter step apart (block 2), and a pixel's own samples still cover the step evenly
+// through the jitter. Not interleaved gradient noise (Jimenez 2014): of the full-resolution pixel
+// it folds into diagonal stripes on the sparse grid a frame traces; of the cell, cells two apart
+// along a row get offsets only 0.11 of a step apart, and where few steps cross a layer the
+// temporal pipeline drew that as horizontal streaks (the default 1280x720 render's left cloud,
+// the altocumulus of the genera gallery). PSNR against the converged references moves by
+// -0.16 to +0.39 dB (docs/benchmarks.md, seventh round).
 float ray_start_dither(uvec2 cell) {
   uint cycle = f.temporal.trace_scale * f.temporal.trace_scale;
-  float ign = fract(52.9829189 * fract(dot(vec2(cell), vec2(0.06711056, 0.00583715))));
-  return fract(ign + float(f.frame % cycle) / float(cycle));
+  uint h = cell.x * 1973u + cell.y * 9277u + 26699u;
+  h = (h ^ (h >> 16u)) * 0x7feb352du;
+  h = (h ^ (h >> 15u)) * 0x846ca68bu;
+  h ^= h >> 16u;
+  float noise = float(h >> 8u) * (1.0 / 16777216.0);
+  return fract(noise + float(f.frame % cycle) / float(cycle));
 }
 
 // Cheap lighting's light cone, re-used: where the ray's transmittance has fallen below
