@@ -3,7 +3,6 @@
 // and calls it; docs/adding-a-pass.md walks through a new one.
 #pragma once
 
-#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -63,16 +62,14 @@ inline CloudTraceOutputs add_cloud_trace_pass(
       graph.create_image("cloud debug" + suffix, desc)};
   // Cell row c traces pixel row c * block + (0 .. block - 1): from the first cell row at or past
   // the first cloudless pixel row, rounded up to the workgroup's rows, nothing is marched.
-  std::function<uint32_t()> split;
-  if (rows)
-    split = [=] {
-      const uint32_t cells = PassContext::groups(rows->first_cloudless_row, block);
-      return PassContext::groups(cells, NIMBUS_TRACE_GROUP_Y) * NIMBUS_TRACE_GROUP_Y;
-    };
+  auto split = [block](const FrameRows& r) {
+    const uint32_t cells = PassContext::groups(r.first_cloudless_row, block);
+    return PassContext::groups(cells, NIMBUS_TRACE_GROUP_Y) * NIMBUS_TRACE_GROUP_Y;
+  };
   add_row_passes(graph,
                  {k_cloud_trace_pass + suffix, k_cloud_trace_pass + (" clear" + suffix), w, h,
                   NIMBUS_TRACE_GROUP_X, NIMBUS_TRACE_GROUP_Y},
-                 split, [&](PassBuilder& pass, RowPart part) {
+                 rows, split, [&](PassBuilder& pass, RowPart part) {
                    pass.shader(light_volume ? "clouds_light_volume" : "clouds")
                        .specialise(0, switches.flags)
                        .specialise(1, switches.lightning ? 1u : 0u)

@@ -22,11 +22,13 @@ constexpr uint32_t k_fetch_probe_fetches = 64;
 // step), a 40-degree ray crosses the 3 km layer (4.7 km) in about 60 steps of 80 m, a
 // base-noise texel is 14 km / 128 = 109 m, and neighbouring pixels' rays at 320x180 (0.33
 // degrees apart) are about 30 m apart 5 km out. Random: every fetch anywhere in the tile.
-// `lod`: the mip level read (the light cone reads levels 0.5 to 3).
+// `lod`: the mip level read (the light cone reads levels 0 to 3). `dz` 0: the 2D probe's walk,
+// the same in the plane.
 inline gpu::FetchProbeParams fetch_probe_params(uint32_t width, uint32_t height, bool random,
-                                                uint32_t volume_texels, float lod = 0.0f) {
+                                                uint32_t volume_texels, float lod = 0.0f,
+                                                float dz = 0.74f) {
   const float texel = 1.0f / float(volume_texels);
-  const float dx = 0.3f, dy = 0.6f, dz = 0.74f;  // a direction up and across the volume
+  const float dx = 0.3f, dy = 0.6f;  // with dz, a direction up and across the volume
   const float norm = 0.7f * texel / std::sqrt(dx * dx + dy * dy + dz * dz);
   gpu::FetchProbeParams p{};
   p.step = {dx * norm, dy * norm, dz * norm, 0.0f};
@@ -43,16 +45,7 @@ inline gpu::FetchProbeParams fetch_probe_params(uint32_t width, uint32_t height,
 // in texels, in the plane (the march's weather and curl lookups move about as far per step).
 inline gpu::FetchProbeParams fetch_probe_2d_params(uint32_t width, uint32_t height,
                                                    uint32_t texels) {
-  const float texel = 1.0f / float(texels);
-  const float dx = 0.3f, dy = 0.6f;
-  const float norm = 0.7f * texel / std::sqrt(dx * dx + dy * dy);
-  gpu::FetchProbeParams p{};
-  p.step = {dx * norm, dy * norm, 0.0f, 0.0f};
-  p.spacing = {0.25f * texel, 0.25f * texel};
-  p.width = width;
-  p.height = height;
-  p.fetches = k_fetch_probe_fetches;
-  return p;
+  return fetch_probe_params(width, height, false, texels, 0.0f, 0.0f);
 }
 
 // The probe pass `name` over `texture` (sampled with linear filtering, repeating, as the cloud

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "graph/gpu_graph.h"
@@ -96,8 +97,9 @@ inline PassBuilder& write_rows(PassBuilder& pass, ImageHandle image, RowPart par
 }
 
 // The passes that draw a frame of `rows` rows, `columns` wide, in workgroups of group_x x group_y:
-// one pass `name` over every row when `split` is empty, else `name` over the rows above split()
-// (evaluated per frame, where the dispatch is recorded) and `beyond_name` over the rest.
+// one pass `name` over every row without `frame_rows`, else `name` over the rows above
+// split(*frame_rows) (evaluated per frame, where the dispatch is recorded) and `beyond_name` over
+// the rest.
 // declare(pass, part) names each pass's shader (with gpu::DispatchRows, the first row, as its
 // push constant) and its resources; the passes record the dispatch.
 struct RowPasses {
@@ -105,20 +107,21 @@ struct RowPasses {
   uint32_t columns, rows, group_x, group_y;
 };
 template <typename Declare>
-void add_row_passes(RenderGraph& graph, const RowPasses& p, std::function<uint32_t()> split,
-                    Declare declare) {
+void add_row_passes(RenderGraph& graph, const RowPasses& p,
+                    std::shared_ptr<const FrameRows> frame_rows,
+                    std::function<uint32_t(const FrameRows&)> split, Declare declare) {
   auto add = [&](const std::string& name, RowPart part) {
     PassBuilder pass = graph.add_pass(name);
     declare(pass, part);
     pass.execute([=](PassContext& ctx) {
-      const uint32_t at = split ? std::min(split(), p.rows) : p.rows;
+      const uint32_t at = frame_rows ? std::min(split(*frame_rows), p.rows) : p.rows;
       const uint32_t first = part == RowPart::Beyond ? at : 0;
       const uint32_t last = part == RowPart::Above ? at : p.rows;
       ctx.dispatch(gpu::DispatchRows{.first_row = first}, PassContext::groups(p.columns, p.group_x),
                    PassContext::groups(last - first, p.group_y));
     });
   };
-  if (!split) {
+  if (!frame_rows) {
     add(p.name, RowPart::All);
     return;
   }

@@ -3,7 +3,6 @@
 // and calls it; docs/adding-a-pass.md walks through a new one.
 #pragma once
 
-#include <algorithm>
 #include <memory>
 
 #include "graph/gpu_graph.h"
@@ -16,13 +15,13 @@ namespace nimbus {
 // keeps as a history image and returns. `block` must be the trace's (f.temporal.trace_scale);
 // `lightning`: the scene's lightning.enabled. Both are specialisation constants of the shader
 // (reproject.comp says why), so the pipeline holds only the code the scene can reach.
-// With `frame` (the frame's parameters as the frame-params pass last made them) the rows where no
-// ray meets the cloud layer (below the horizon of a camera under it: a third or more of the
-// default frame) are cleared by a pipeline without the reprojection ("reprojection clear"),
-// from the first cloudless row, two cells for the 3x3 around it and the rest of the tile on.
-// Those rows are 0, as this frame's samples there; the full pass would have kept a resampled
-// history there (within 0.002 of 0 where the view moves, unclipped where it stands still), so a
-// view tilting slowly no longer smears the horizon's clouds down into them.
+// With `rows` (the frame's split rows, frame_rows.h) the rows where no ray meets the cloud layer
+// (below the horizon of a camera under it: a third or more of the default frame) are cleared by a
+// pipeline without the reprojection ("reprojection clear"), from the first cloudless row, two cells
+// for the 3x3 around it and the rest of the tile on. Those rows are 0, as this frame's samples
+// there; the full pass would have kept a resampled history there (within 0.002 of 0 where the view
+// moves, unclipped where it stands still), so a view tilting slowly no longer smears the horizon's
+// clouds down into them.
 inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_params,
                                          const CloudTraceOutputs& trace, uint32_t width,
                                          uint32_t height, uint32_t block = 2,
@@ -33,12 +32,12 @@ inline ImageHandle add_reprojection_pass(RenderGraph& graph, BufferHandle frame_
       {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
   // A pixel reads the cells of the 3x3 around its own: the reprojection takes two cells (2 x
   // block rows) more, to the next whole tile.
-  std::function<uint32_t()> split;
-  if (rows)
-    split = [=] { return whole_tiles(rows->first_cloudless_row + 2 * block + NIMBUS_TILE - 1); };
+  auto split = [block](const FrameRows& r) {
+    return whole_tiles(r.first_cloudless_row + 2 * block + NIMBUS_TILE - 1);
+  };
   add_row_passes(graph,
                  {"reprojection", "reprojection clear", width, height, NIMBUS_TILE, NIMBUS_TILE},
-                 split, [&](PassBuilder& pass, RowPart part) {
+                 rows, split, [&](PassBuilder& pass, RowPart part) {
                    pass.shader("reproject")
                        .specialise(0, block)
                        .specialise(1, lightning ? 1u : 0u)

@@ -39,15 +39,12 @@ inline ImageHandle add_sky_pass(RenderGraph& graph, BufferHandle frame_params,
                                 std::shared_ptr<const FrameRows> rows = nullptr) {
   ImageHandle sky = graph.create_image(
       "sky", {.width = width, .height = height, .format = VK_FORMAT_R16G16B16A16_SFLOAT});
-  std::function<uint32_t()> split;
   // Rounded down to a whole tile (a few sky rows more for the ground's pipeline), unless no row
   // sees ground.
-  if (rows)
-    split = [=] {
-      const uint32_t first = rows->first_ground_row;
-      return first >= height ? height : whole_tiles(first);
-    };
-  add_row_passes(graph, {"sky", "sky ground", width, height, NIMBUS_TILE, NIMBUS_TILE}, split,
+  auto split = [height](const FrameRows& r) {
+    return r.first_ground_row >= height ? height : whole_tiles(r.first_ground_row);
+  };
+  add_row_passes(graph, {"sky", "sky ground", width, height, NIMBUS_TILE, NIMBUS_TILE}, rows, split,
                  [&](PassBuilder& pass, RowPart part) {
                    pass.shader(sky_shader(variant))
                        .specialise(0, part == RowPart::Above ? 0u : 1u)  // k_ground

@@ -21,6 +21,13 @@ const char* const k_cached = "fetch probe (coherent, level 2)";
 const char* const k_random = "fetch probe (random)";
 const char* const k_plane = "fetch probe (2D)";
 
+// "128x128x128 rgba8, linear filtering, repeat": what a probe sampled, for bench.md.
+std::string described(const ImageDesc& d) {
+  return std::to_string(d.width) + "x" + std::to_string(d.height) +
+         (d.is_3d() ? "x" + std::to_string(d.depth) : std::string()) + " " + format_name(d.format) +
+         ", linear filtering, repeat";
+}
+
 }  // namespace
 
 FetchProbeResult measure_fetch_rate(Renderer& renderer, uint32_t frames, uint32_t warmup) {
@@ -57,11 +64,8 @@ FetchProbeResult measure_fetch_rate(Renderer& renderer, uint32_t frames, uint32_
     result.cached = {fetches, pass_median_ms(timings, {k_cached})};
     result.random = {fetches, pass_median_ms(timings, {k_random})};
     result.plane = {fetches, pass_median_ms(timings, {k_plane})};
-    result.volume = std::to_string(volume.width) + "x" + std::to_string(volume.height) + "x" +
-                    std::to_string(volume.depth) + " " + format_name(volume.format) +
-                    ", linear filtering, repeat";
-    result.plane_texture = std::to_string(plane.width) + "x" + std::to_string(plane.height) + " " +
-                           format_name(plane.format) + ", linear filtering, repeat";
+    result.volume = described(volume);
+    result.plane_texture = described(plane);
     const double shortest =
         std::min({result.coherent.ms, result.cached.ms, result.random.ms, result.plane.ms});
     if (shortest >= k_min_probe_ms || rows >= k_max_rows) break;

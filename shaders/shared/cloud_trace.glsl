@@ -436,7 +436,8 @@ void main() {
   // have gathered is taken to be like the light so far (premultiplied colour / (1 - T)), as if
   // the cloud went on the same (march.end_transmittance 0.05 instead of 0.01: 11% less trace
   // at 1280x720, PSNR against the converged reference -0.5 to +0.7 dB, 320x180; at 0.03 the
-  // extrapolation was worth 0.4-0.5 dB). Then, and below 1% in any ray, the cloud hides the background:
+  // extrapolation was worth 0.4-0.5 dB). Then, and below 1% in any ray, the cloud hides the
+  // background:
   // else the sun's disc, thousands of times the sky, shines through an overcast as a white dot.
   if (transmittance < end_transmittance) color /= 1.0 - transmittance;
   if (transmittance < max(end_transmittance, 0.01)) transmittance = 0.0;
