@@ -31,7 +31,7 @@ void main() {
     float through = 1.0;
     if (f.sun.direction.y > 0.0) {
       vec2 xz = cloud_shadow_xz((vec2(texel) + 0.5) / vec2(size), float(size.x));
-      vec3 start = vec3(xz.x, world_y_at_height(xz, f.clouds.bottom_m), xz.y);
+      vec3 start = vec3(xz.x, world_y_at_height(xz, f.clouds.march_bottom_m), xz.y);
       vec3 sun = f.sun.direction;
       float length_m = cloud_shadow_march_m();
       float dt = length_m / float(k_shadow_steps);

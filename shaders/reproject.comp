@@ -124,13 +124,14 @@ void main() {
   vec4 outcome = now;
   if (f.temporal.has_history > 0.0) {
     // Where was this pixel's cloud last frame? Clear pixels use the nearby cloud's depth (an
-    // edge moving in), or the middle of the shell.
+    // edge moving in), or a point in the band the trace marches.
     vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(size));
     if (depth <= 0.0) depth = far_depth;
     if (depth <= 0.0) {
-      vec2 span = shell_interval(f.camera.altitude_m, dir.y, f.clouds.bottom_m, f.clouds.top_m);
-      depth =
-          span.y > span.x ? mix(span.x, min(span.y, span.x + f.march.max_distance_m), 0.3) : 1e5;
+      vec2 span = march_interval(f.camera.altitude_m, dir.y, f.clouds.bottom_m, f.clouds.top_m,
+                                 f.clouds.march_bottom_m, f.clouds.march_top_m,
+                                 f.march.max_distance_m);
+      depth = span.y > span.x ? mix(span.x, span.y, 0.3) : 1e5;
     }
     vec3 world = f.camera.position + dir * depth;
     // The wind carried the cloud here since last frame.

@@ -5,7 +5,9 @@
 // shaders sample; without the LUT the altostratus, altocumulus, congestus and anvil rows fail).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "hdr_frame.h"
 
@@ -72,6 +74,61 @@ INSTANTIATE_TEST_SUITE_P(Genera, CloudGenera,
                                            Genus{"congestus", 0.83f, {5.0f}, {9.5f}},
                                            Genus{"cumulonimbus", 1.0f, {5.0f, 9.5f}, {}}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// The density view of the gallery's altocumulus sky (clouds.genus_type 0.5: a 1.1 km layer in the
+// 10 km shell, a band of 0.35-0.48) seen 14 degrees up, every pixel traced, the mean of `frames`
+// jittered frames, with `steps` steps per ray and the occupied band on or off.
+std::vector<float> altocumulus_density(uint32_t steps, bool band, uint32_t frames) {
+  Scene s = scene_defaults();
+  s.clouds.bottom_km = 1;
+  s.clouds.top_km = 11;
+  s.clouds.profiles = "profiles/genera.json";
+  s.clouds.genus_type = 0.5f;
+  s.weather.cells = 6;
+  s.weather.coverage_bias = 0.5f;
+  s.camera.pitch_deg = 14;
+  s.march.max_distance_km = 80;
+  s.march.min_steps = s.march.max_steps = float(steps);
+  s.optimise.occupied_band = band;
+  s.optimise.early_termination = false;  // the view integrates the whole ray
+  s.temporal.enabled = false;
+  const uint32_t w = 96, h = 54;
+  RenderResult r = testing::hdr_renderer().render(
+      {.frame = {.scene = s, .width = w, .height = h, .debug_view = NIMBUS_VIEW_DENSITY},
+       .frames = frames,
+       .output = FrameOutput::Hdr});
+  std::vector<float> out(size_t(w) * h);
+  for (size_t i = 0; i < out.size(); ++i) out[i] = glm::unpackHalf1x16(r.hdr[i * 4]);
+  return out;
+}
+
+double mean_difference(const std::vector<float>& a, const std::vector<float>& b) {
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i) sum += std::abs(double(a[i]) - double(b[i]));
+  return sum / double(a.size());
+}
+
+// optimise.occupied_band marches the genus's band alone: with many steps it finds the same cloud
+// as the march across the whole shell (it cuts none off), and with few steps it comes closer to
+// that converged view, its steps being ~8x finer.
+TEST(CloudGenera, TheOccupiedBandCutsNoCloudAndConvergesFaster) {
+  ValidationGuard guard;
+  const std::vector<float> converged = altocumulus_density(2048, false, 4);
+  double mean = 0;
+  for (float v : converged) mean += v;
+  mean /= double(converged.size());
+  ASSERT_GT(mean, 0.05) << "the view shows too little cloud";
+  const double band_converged = mean_difference(altocumulus_density(512, true, 4), converged);
+  const double band = mean_difference(altocumulus_density(64, true, 8), converged);
+  const double shell = mean_difference(altocumulus_density(64, false, 8), converged);
+  std::printf(
+      "mean density view %.3f; |band, 512 steps - shell, 2048| %.5f; 64 steps: band %.4f, "
+      "shell %.4f\n",
+      mean, band_converged, band, shell);
+  // Measured: 0.00005 of a mean 0.45; at 64 steps the band 0.0002, the shell 0.0010.
+  EXPECT_LT(band_converged, 0.001 * mean);
+  EXPECT_LT(band, 0.5 * shell);
+}
 
 }  // namespace
 }  // namespace nimbus

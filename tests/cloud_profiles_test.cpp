@@ -103,6 +103,26 @@ TEST(CloudProfiles, LutMatchesTheTableAtTexelCentresAndBetween) {
               1e-5);
 }
 
+// With clouds.genus_type the LUT holds that genus alone: every row, so wherever the shaders'
+// bilinear fetch falls between rows, it returns the table's own profile at the type (from the
+// weather-type LUT, type 0.5 also takes row 32, which blends in cumulus's low layer).
+TEST(CloudProfiles, AGenusTypeLutHoldsThatGenusAlone) {
+  const ProfileTable t = shipped("genera");
+  for (float type : {0.0f, 0.17f, 0.5f, 0.83f}) {
+    const std::vector<uint8_t> lut = bake_profile_lut(t, type);
+    for (uint32_t x = 0; x < k_profile_lut_width; ++x) {
+      const float h = float(x) / (k_profile_lut_width - 1);  // texel centres
+      const float exact = sample_profile_table(t, type, h).density;
+      for (float row : {0.0f, type, 0.37f, 1.0f})
+        EXPECT_NEAR(sample_profile_lut(lut, row, h).density, exact, 0.5 / 255 + 1e-6)
+            << "type " << type << " height " << h << " read at " << row;
+    }
+  }
+  const std::vector<uint8_t> weather = bake_profile_lut(t);
+  EXPECT_GT(sample_profile_lut(weather, 0.5f, 0.1f).density, 0.01f);
+  EXPECT_EQ(sample_profile_lut(bake_profile_lut(t, 0.5f), 0.5f, 0.1f).density, 0.0f);
+}
+
 TEST(CloudProfiles, ClassicTableIsTheAnalyticGradients) {
   const ProfileTable t = shipped("classic");
   const std::vector<uint8_t> lut = bake_profile_lut(t);

@@ -102,6 +102,7 @@ const std::vector<std::pair<std::string, std::function<Field(Scene&)>>>& members
       {"optimise.cheap_sampling", [](Scene& s) -> Field { return &s.optimise.cheap_sampling; }},
       {"optimise.cheap_lighting", [](Scene& s) -> Field { return &s.optimise.cheap_lighting; }},
       {"optimise.light_volume", [](Scene& s) -> Field { return &s.optimise.light_volume; }},
+      {"optimise.occupied_band", [](Scene& s) -> Field { return &s.optimise.occupied_band; }},
       {"temporal.enabled", [](Scene& s) -> Field { return &s.temporal.enabled; }},
       {"temporal.block", [](Scene& s) -> Field { return &s.temporal.block; }},
       {"temporal.blend", [](Scene& s) -> Field { return &s.temporal.blend; }},

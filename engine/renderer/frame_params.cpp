@@ -115,11 +115,7 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.march.min_steps = scene.march.min_steps;
   p.march.max_steps = scene.march.max_steps;
   p.march.max_distance_m = scene.march.max_distance_km * km;
-  // Reference length for adaptive steps: the shell along a horizontal ray.
-  glm::vec2 horizontal =
-      shell_interval(scene.camera.altitude_m, 0.0f, p.clouds.bottom_m, p.clouds.top_m);
-  float horizon_length = std::min(horizontal.y - horizontal.x, p.march.max_distance_m);
-  p.march.horizon_length_m = std::max(horizon_length, 1.0f);
+  set_march_band(p, p.clouds.bottom_m, p.clouds.top_m);
 
   // Temporal: one pixel of each block x block square per frame (block 2 or 4), in an order that
   // spreads them; every pixel is traced once in block^2 frames, so its own sample count is
@@ -165,6 +161,16 @@ gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t 
   p.profiles = names_profiles(scene) ? 1u : 0u;
   p.keys = make_scene_keys(scene);
   return p;
+}
+
+void set_march_band(gpu::FrameParams& p, float bottom_m, float top_m) {
+  p.clouds.march_bottom_m = bottom_m;
+  p.clouds.march_top_m = top_m;
+  // Reference length for adaptive steps: the band along a horizontal ray, wherever that enters
+  // it, at most march.max_distance (at least 1 m, so an empty band divides by no zero).
+  glm::vec2 horizontal = gpu::shell_interval(p.camera.altitude_m, 0.0f, bottom_m, top_m);
+  float horizon_length = std::min(horizontal.y - horizontal.x, p.march.max_distance_m);
+  p.march.horizon_length_m = std::max(horizon_length, 1.0f);
 }
 
 uint32_t switch_flags(const Scene& scene) {

@@ -15,6 +15,11 @@ namespace nimbus {
 gpu::FrameParams make_frame_params(const Scene& scene, uint32_t width, uint32_t height,
                                    uint64_t frame, uint32_t debug_view);
 
+// The heights the march crosses, metres above the ground (FrameParams.clouds.march_bottom_m and
+// march_top_m: make_frame_params sets the shell, renderer/occupied_band.h may narrow it), and the
+// adaptive steps' reference length, the band along a horizontal ray from the camera.
+void set_march_band(gpu::FrameParams& p, float bottom_m, float top_m);
+
 // Every Number, Integer and Switch key of `scene` as FrameParams.keys holds it.
 gpu::SceneKeys make_scene_keys(const Scene& scene);
 

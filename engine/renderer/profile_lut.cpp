@@ -18,10 +18,10 @@ ImageDesc profile_lut_desc() {
           .format = VK_FORMAT_R8G8B8A8_UNORM};
 }
 
-std::vector<uint8_t> bake_profile_lut(const ProfileTable& table) {
+std::vector<uint8_t> bake_profile_lut(const ProfileTable& table, float genus_type) {
   std::vector<uint8_t> lut(size_t(k_profile_lut_width) * k_profile_lut_height * 4);
   for (uint32_t y = 0; y < k_profile_lut_height; ++y) {
-    const float type = float(y) / float(k_profile_lut_height - 1);
+    const float type = genus_type >= 0.0f ? genus_type : float(y) / float(k_profile_lut_height - 1);
     for (uint32_t x = 0; x < k_profile_lut_width; ++x) {
       const ProfileSample s =
           sample_profile_table(table, type, float(x) / float(k_profile_lut_width - 1));
@@ -60,8 +60,12 @@ ProfileTable scene_profile_table(const Scene& scene) {
   return load_profile_table(classic);
 }
 
+std::vector<uint8_t> scene_profile_lut(const Scene& scene) {
+  return bake_profile_lut(scene_profile_table(scene), scene.clouds.genus_type);
+}
+
 ImageHandle add_profile_texture(RenderGraph& graph, const Scene& scene, HostBuffers& buffers) {
-  const std::vector<uint8_t> lut = bake_profile_lut(scene_profile_table(scene));
+  const std::vector<uint8_t> lut = scene_profile_lut(scene);
   BufferHandle staging = buffers.upload(graph, "profile LUT staging", lut);
   return add_upload_pass(graph, "profile LUT", profile_lut_desc(), lut, staging);
 }

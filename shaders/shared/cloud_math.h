@@ -95,6 +95,18 @@ NIMBUS_FN vec2 shell_interval(float altitude, float dir_y, float bottom, float t
   return vec2(start, end);
 }
 
+// The part of a ray the march crosses: inside the band [march_bottom, march_top] of the shell
+// [bottom, top] (the heights that can hold cloud, renderer/occupied_band.h; the shell itself
+// without a profile table), cut at `max_distance` past the point where the ray enters the shell,
+// so that a band does not let a ray reach further than the shell would.   [6.3]
+NIMBUS_FN vec2 march_interval(float altitude, float dir_y, float bottom, float top,
+                              float march_bottom, float march_top, float max_distance) {
+  vec2 shell = shell_interval(altitude, dir_y, bottom, top);
+  vec2 span = shell_interval(altitude, dir_y, march_bottom, march_top);
+  span.y = min(span.y, shell.x + max_distance);
+  return span;
+}
+
 // Density-height gradient of the three cloud types, interpolated by the weather map's type
 // (0 stratus, 0.5 stratocumulus, 1 cumulus). h = relative height in the shell, [0, 1].   [5.3]
 // Each profile rises from 0 at (x) to 1 at (y) and falls from 1 at (z) to 0 at (w).

@@ -2,6 +2,8 @@
 // texture around the camera holding the transmittance of sunlight through the whole cloud layer,
 // for sun rays that leave the layer's bottom at each texel. A point below the layer takes the
 // texel where its sun ray crosses the bottom; a point inside it the part of the layer above it.
+// The layer is the band of the shell the trace marches (FrameParams.clouds.march_bottom_m and
+// march_top_m: the heights a genus table can fill, else the shell), so its 16 steps fall in it.
 // Needs `f` (FrameParams) in scope. Metres, the cloud model's frame (camera above the origin).
 #ifndef NIMBUS_CLOUD_SHADOW_GLSL
 #define NIMBUS_CLOUD_SHADOW_GLSL
@@ -18,7 +20,7 @@ float cloud_shadow_sun_y() { return max(f.sun.direction.y, 0.0175); }
 // Length (m) of the bake's march along the sun through the layer: the whole layer, at most the
 // map's width (the clouds the trace draws end at march.max_distance too).
 float cloud_shadow_march_m() {
-  return min((f.clouds.top_m - f.clouds.bottom_m) / cloud_shadow_sun_y(),
+  return min((f.clouds.march_top_m - f.clouds.march_bottom_m) / cloud_shadow_sun_y(),
              2.0 * cloud_shadow_half_extent());
 }
 
@@ -44,7 +46,7 @@ float cloud_shadow_height(vec3 world) {
 float cloud_shadow(sampler2D map, vec3 world) {
   if (f.sun.direction.y <= 0.0) return 1.0;
   float height = cloud_shadow_height(world);
-  float bottom = f.clouds.bottom_m, top = f.clouds.top_m;
+  float bottom = f.clouds.march_bottom_m, top = f.clouds.march_top_m;
   if (height >= top) return 1.0;
   vec3 sun = f.sun.direction;
   // Along the sun ray, back (or forward) to where it crosses the layer's bottom.
@@ -55,7 +57,7 @@ float cloud_shadow(sampler2D map, vec3 world) {
   float edge = max(abs(uv.x - 0.5), abs(uv.y - 0.5)) * 2.0;
   float through = mix(textureLod(map, uv, 0.0).r, 1.0, smoothstep(0.9, 1.0, edge));
   // Inside the layer only the part above the point shades it (by length along the ray).
-  return pow(through, saturate((top - height) / (top - bottom)));
+  return pow(through, saturate((top - height) / max(top - bottom, 1.0)));
 }
 
 #endif

@@ -265,8 +265,8 @@ void main() {
                     uvec2(f.width, f.height) - 1u);
   vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(f.width, f.height));
   vec3 origin = f.camera.position;
-  vec2 span = shell_interval(f.camera.altitude_m, dir.y, f.clouds.bottom_m, f.clouds.top_m);
-  span.y = min(span.y, span.x + f.march.max_distance_m);
+  vec2 span = march_interval(f.camera.altitude_m, dir.y, f.clouds.bottom_m, f.clouds.top_m,
+                             f.clouds.march_bottom_m, f.clouds.march_top_m, f.march.max_distance_m);
 
   vec3 color = vec3(0.0);
   float transmittance = 1.0;

@@ -208,8 +208,11 @@ NIMBUS_BLOCK(CloudBlock) {
   float density;           // scales the density, [0, 10]
   float extinction_per_m;  // extinction at density 1
   float erosion;           // how much detail noise erodes the edges, [0, 1]
-  float pad0;
-  float pad1;
+  // The heights the cloud trace and the cloud shadow map march (m above ground): the band of the
+  // shell where the genus profiles can put cloud (renderer/occupied_band.h,
+  // optimise.occupied_band), else the shell itself.
+  float march_bottom_m;
+  float march_top_m;
 };
 NIMBUS_SIZE(CloudBlock, 32)
 NIMBUS_OFFSET(CloudBlock, bottom_m, 0)
@@ -218,8 +221,8 @@ NIMBUS_OFFSET(CloudBlock, coverage, 8)
 NIMBUS_OFFSET(CloudBlock, density, 12)
 NIMBUS_OFFSET(CloudBlock, extinction_per_m, 16)
 NIMBUS_OFFSET(CloudBlock, erosion, 20)
-NIMBUS_OFFSET(CloudBlock, pad0, 24)
-NIMBUS_OFFSET(CloudBlock, pad1, 28)
+NIMBUS_OFFSET(CloudBlock, march_bottom_m, 24)
+NIMBUS_OFFSET(CloudBlock, march_top_m, 28)
 
 // Wind: where it has carried the clouds at this frame's time, and at the previous frame's.   [6.5]
 NIMBUS_BLOCK(WindBlock) {

@@ -112,15 +112,17 @@
   X(sky, ozone, Number, "ozone", "x", 0, 3, 1, "ozone relative to Earth's (keeps the twilight zenith blue)") \
   X(sky, planet_radius_km, Number, "planet radius", "km", 6000, 6800, 6371, "radius of the planet under the atmosphere (Earth-like range: the cloud shell keeps Earth's)")
 
-// The thesis's optimisations [7.1-7.4]; shared/gpu_params.h (NIMBUS_SWITCHES) maps each to its
-// shader flag and its benchmark row.
+// The thesis's optimisations [7.1-7.4] and Nimbus's light volume; shared/gpu_params.h
+// (NIMBUS_SWITCHES) maps each to its shader flag and its benchmark row. The occupied band is
+// the CPU's alone (renderer/occupied_band.h: it narrows the heights the march crosses).
 #define NIMBUS_SCENE_KEYS_optimise(X) \
   X(optimise, early_termination, Switch, "early termination", "on/off", 0, 1, true, "stop a ray once transmittance < 0.01") \
   X(optimise, adaptive_steps, Switch, "adaptive steps", "on/off", 0, 1, true, "step count by ray length (min to max steps)") \
   X(optimise, empty_space_skipping, Switch, "empty-space skipping", "on/off", 0, 1, true, "double the step in empty space, step back on a hit") \
   X(optimise, cheap_sampling, Switch, "cheap sampling", "on/off", 0, 1, true, "skip the detail noise where the base is empty") \
   X(optimise, cheap_lighting, Switch, "cheap lighting", "on/off", 0, 1, true, "march toward the sun only inside cloud") \
-  X(optimise, light_volume, Switch, "light volume", "on/off", 0, 1, false, "read most of the light cone from a volume baked once per frame around the camera (faster, softer light)")
+  X(optimise, light_volume, Switch, "light volume", "on/off", 0, 1, false, "read most of the light cone from a volume baked once per frame around the camera (faster, softer light)") \
+  X(optimise, occupied_band, Switch, "occupied band", "on/off", 0, 1, true, "with a genus profile table, march only the heights of the shell where its genera can put cloud")
 
 #define NIMBUS_SCENE_KEYS_temporal(X) \
   X(temporal, enabled, Switch, "enabled", "on/off", 0, 1, true, "trace a quarter of the pixels per frame and reproject the rest") \
