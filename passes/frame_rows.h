@@ -51,19 +51,26 @@ inline uint32_t first_ground_row(const gpu::CameraBlock& camera, uint32_t height
   return height;
 }
 
-// The first row of the frame `p` from which no row's ray meets the cloud shell
-// (shared/cloud_math.h, shell_interval, as the trace asks it): below the horizon of a camera
-// under the layer, rays that hit the ground or pass under the shell. Under the layer the rays
-// that meet it are the ones that rise most, so each row is judged by its highest ray, raised by
-// 1e-3 for the GPU's rounding. `height` (every row) for a camera that rolls or sits in or above
-// the layer (there the rays that meet it are the ones that fall most, from any row).
+// The first row of the frame `p` from which no row's ray meets the cloud shell as the trace
+// asks it (shared/cloud_trace.glsl, cloud_march_span: about the Earth's centre under the world's
+// origin, where the density's heights are measured): below the horizon of a camera under the
+// layer, rays that hit the ground or pass under the shell. Under the layer the rays that meet it
+// are the ones that rise most, so each row is judged by its highest ray, raised by 1e-3 for the
+// GPU's rounding and by the tilt of that centre's vertical at a camera off the origin (d / R
+// radians at d from it; none at the origin). `height` (every row) for a camera that rolls or
+// sits in or above the layer (there the rays that meet it are the ones that fall most, from any
+// row).
 inline uint32_t first_cloudless_row(const gpu::FrameParams& p, uint32_t height) {
-  if (!camera_is_level(p.camera) || !(p.camera.altitude_m < p.clouds.bottom_m)) return height;
+  const double off = std::hypot(double(p.camera.position.x), double(p.camera.position.z));
+  const double r = double(gpu::k_earth_radius_m);
+  const float altitude =
+      off > 0.0 ? float(std::hypot(off, r + p.camera.position.y) - r) : p.camera.position.y;
+  const float tilt = float(off / r);
+  if (!camera_is_level(p.camera) || !(altitude < p.clouds.bottom_m)) return height;
   uint32_t row = height;
   while (row > 0) {
-    const float dir_y = row_rise(p.camera, row - 1, height).highest_dir_y + 1e-3f;
-    const gpu::vec2 span =
-        gpu::shell_interval(p.camera.altitude_m, dir_y, p.clouds.bottom_m, p.clouds.top_m);
+    const float dir_y = row_rise(p.camera, row - 1, height).highest_dir_y + 1e-3f + tilt;
+    const gpu::vec2 span = gpu::shell_interval(altitude, dir_y, p.clouds.bottom_m, p.clouds.top_m);
     if (span.y > span.x) break;
     --row;
   }

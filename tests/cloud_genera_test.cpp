@@ -75,10 +75,17 @@ INSTANTIATE_TEST_SUITE_P(Genera, CloudGenera,
                                            Genus{"cumulonimbus", 1.0f, {5.0f, 9.5f}, {}}),
                          [](const auto& info) { return std::string(info.param.name); });
 
-// The density view of the gallery's altocumulus sky (clouds.genus_type 0.5: a 1.1 km layer in the
-// 10 km shell, a band of 0.35-0.48) seen 14 degrees up, every pixel traced, the mean of `frames`
-// jittered frames, with `steps` steps per ray and the occupied band on or off.
-std::vector<float> altocumulus_density(uint32_t steps, bool band, uint32_t frames) {
+// Where the altocumulus sky (the gallery's: clouds.genus_type 0.5, a 1.1 km layer in the 10 km
+// shell, a band of 0.35-0.48) is seen from.
+struct View {
+  const char* name;
+  float altitude_m, east_km, pitch_deg, fov_deg;
+  bool finer;  // the band's steps are finer (not where rays march on under the band)
+};
+
+// Its density view, every pixel traced, the mean of `frames` jittered frames, with `steps` steps
+// per ray and the occupied band on or off.
+std::vector<float> altocumulus_density(const View& v, uint32_t steps, bool band, uint32_t frames) {
   Scene s = scene_defaults();
   s.clouds.bottom_km = 1;
   s.clouds.top_km = 11;
@@ -86,7 +93,10 @@ std::vector<float> altocumulus_density(uint32_t steps, bool band, uint32_t frame
   s.clouds.genus_type = 0.5f;
   s.weather.cells = 6;
   s.weather.coverage_bias = 0.5f;
-  s.camera.pitch_deg = 14;
+  s.camera.altitude_m = v.altitude_m;
+  s.camera.east_km = v.east_km;
+  s.camera.pitch_deg = v.pitch_deg;
+  s.camera.fov_deg = v.fov_deg;
   s.march.max_distance_km = 80;
   s.march.min_steps = s.march.max_steps = float(steps);
   s.optimise.occupied_band = band;
@@ -108,27 +118,42 @@ double mean_difference(const std::vector<float>& a, const std::vector<float>& b)
   return sum / double(a.size());
 }
 
+class OccupiedBand : public ::testing::TestWithParam<View> {};
+
 // optimise.occupied_band marches the genus's band alone: with many steps it finds the same cloud
 // as the march across the whole shell (it cuts none off), and with few steps it comes closer to
-// that converged view, its steps being ~8x finer.
-TEST(CloudGenera, TheOccupiedBandCutsNoCloudAndConvergesFaster) {
+// that converged view, its steps being ~8x finer. From the ground at the origin; from inside the
+// band 100 km east of it, where the heights about the Earth's centre under the origin (the
+// density's) are 785 m off those about the centre under the camera; and from 40 m above the
+// band's bottom, looking just under the horizontal: rays that dip under the band and rise back
+// into it, marched on through the gap (so with steps no finer than the shell's).
+TEST_P(OccupiedBand, CutsNoCloudAndConvergesFaster) {
   ValidationGuard guard;
-  const std::vector<float> converged = altocumulus_density(2048, false, 4);
+  const View& v = GetParam();
+  const std::vector<float> converged = altocumulus_density(v, 2048, false, 4);
   double mean = 0;
-  for (float v : converged) mean += v;
+  for (float x : converged) mean += x;
   mean /= double(converged.size());
   ASSERT_GT(mean, 0.05) << "the view shows too little cloud";
-  const double band_converged = mean_difference(altocumulus_density(512, true, 4), converged);
-  const double band = mean_difference(altocumulus_density(64, true, 8), converged);
-  const double shell = mean_difference(altocumulus_density(64, false, 8), converged);
+  const double band_converged = mean_difference(altocumulus_density(v, 512, true, 4), converged);
+  const double band = mean_difference(altocumulus_density(v, 64, true, 8), converged);
+  const double shell = mean_difference(altocumulus_density(v, 64, false, 8), converged);
   std::printf(
-      "mean density view %.3f; |band, 512 steps - shell, 2048| %.5f; 64 steps: band %.4f, "
-      "shell %.4f\n",
-      mean, band_converged, band, shell);
-  // Measured: 0.00005 of a mean 0.45; at 64 steps the band 0.0002, the shell 0.0010.
+      "%s: mean density view %.3f; |band, 512 steps - shell, 2048| %.5f; 64 steps: band "
+      "%.4f, shell %.4f\n",
+      v.name, mean, band_converged, band, shell);
   EXPECT_LT(band_converged, 0.001 * mean);
-  EXPECT_LT(band, 0.5 * shell);
+  if (v.finer) {
+    EXPECT_LT(band, 0.5 * shell);
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Altocumulus, OccupiedBand,
+                         ::testing::Values(View{"from_the_ground", 50, 0, 14, 60, true},
+                                           View{"inside_far_off_the_origin", 4700, 100, 0, 20,
+                                                true},
+                                           View{"grazing_its_bottom", 4560, 0, -0.3f, 2, false}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace nimbus

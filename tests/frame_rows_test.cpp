@@ -20,16 +20,24 @@ glm::vec3 pixel_ray(const gpu::CameraBlock& c, uint32_t x, uint32_t y, uint32_t 
                         ndc_y * c.tan_half_fov_y * c.up);
 }
 
-bool meets_shell(const gpu::FrameParams& p, float dir_y) {
-  gpu::vec2 span =
-      gpu::shell_interval(p.camera.altitude_m, dir_y, p.clouds.bottom_m, p.clouds.top_m);
+// Whether the ray `dir` from the camera meets the shell as the trace asks it (cloud_trace.glsl,
+// cloud_march_span): about the Earth's centre under the world's origin.
+bool meets_shell(const gpu::FrameParams& p, glm::vec3 dir) {
+  const glm::dvec3 centred =
+      glm::dvec3(p.camera.position) + glm::dvec3(0.0, gpu::k_earth_radius_m, 0.0);
+  const double altitude = glm::length(centred) - gpu::k_earth_radius_m;
+  const float dir_y = float(glm::dot(glm::dvec3(dir), glm::normalize(centred)));
+  gpu::vec2 span = gpu::shell_interval(float(altitude), dir_y, p.clouds.bottom_m, p.clouds.top_m);
   return span.y > span.x;
 }
 
-gpu::FrameParams frame_of(float pitch_deg, float altitude_m, uint32_t w, uint32_t h) {
+gpu::FrameParams frame_of(float pitch_deg, float altitude_m, uint32_t w, uint32_t h,
+                          float east_km = 0, float yaw_deg = 0) {
   Scene scene = default_scene();
   scene.camera.pitch_deg = pitch_deg;
   scene.camera.altitude_m = altitude_m;
+  scene.camera.east_km = east_km;
+  scene.camera.yaw_deg = yaw_deg;
   return make_frame_params(scene, w, h, 0, NIMBUS_VIEW_NONE);
 }
 
@@ -61,17 +69,34 @@ TEST(FrameRows, NoRayFromTheCloudlessRowOnMeetsTheCloudLayer) {
       const uint32_t first = first_cloudless_row(p, kH);
       for (uint32_t y = first; y < kH; ++y)
         for (uint32_t x = 0; x < kW; ++x)
-          ASSERT_FALSE(meets_shell(p, pixel_ray(p.camera, x, y, kW, kH).y))
+          ASSERT_FALSE(meets_shell(p, pixel_ray(p.camera, x, y, kW, kH)))
               << "pitch " << pitch << ", altitude " << altitude << ": pixel " << x << ", " << y;
       // Tight: a row a few above the split has a ray that meets the layer.
       if (first > 3 && first < kH) {
         bool meets = false;
         for (uint32_t x = 0; x < kW; ++x)
-          meets = meets || meets_shell(p, pixel_ray(p.camera, x, first - 4, kW, kH).y);
+          meets = meets || meets_shell(p, pixel_ray(p.camera, x, first - 4, kW, kH));
         EXPECT_TRUE(meets) << "pitch " << pitch << ", altitude " << altitude;
       }
     }
   }
+}
+
+// Off the origin the vertical of the Earth's centre under it tilts by d / R and the camera stands
+// d^2 / 2R higher above that sphere: looking away from the origin, rays a little below the
+// camera's horizontal still meet the shell. The split keeps every row that holds one.
+TEST(FrameRows, ACameraOffTheOriginKeepsTheRowsThatMeetTheShell) {
+  for (float east_km : {20.0f, 100.0f, 300.0f})
+    for (float yaw : {0.0f, 90.0f, 270.0f})
+      for (float pitch : {-10.0f, -2.0f, 0.0f, 5.0f}) {
+        const gpu::FrameParams p = frame_of(pitch, 50.0f, kW, kH, east_km, yaw);
+        const uint32_t first = first_cloudless_row(p, kH);
+        for (uint32_t y = first; y < kH; ++y)
+          for (uint32_t x = 0; x < kW; ++x)
+            ASSERT_FALSE(meets_shell(p, pixel_ray(p.camera, x, y, kW, kH)))
+                << east_km << " km east, yaw " << yaw << ", pitch " << pitch << ": pixel " << x
+                << ", " << y;
+      }
 }
 
 TEST(FrameRows, TheDefaultViewClearsItsGround) {

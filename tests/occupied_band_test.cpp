@@ -83,7 +83,7 @@ TEST(OccupiedBand, ATypeBetweenRowsJoinsBoth) {
 }
 
 gpu::FrameParams shell_params() {
-  Scene s;
+  Scene s = scene_defaults();
   s.clouds.bottom_km = 1;
   s.clouds.top_km = 11;
   s.camera.altitude_m = 1500;     // inside the shell, below the band
@@ -109,7 +109,7 @@ TEST(OccupiedBand, NarrowsTheMarchToItsHeights) {
   EXPECT_LT(p.march.horizon_length_m, shell_length);
 }
 
-// A genus with no cloud at any height: an empty band, and a march of no length.
+// A genus with no cloud at any height: an empty band, and a march of no length up or down.
 TEST(OccupiedBand, AnEmptyGenusMarchesNothing) {
   ProfileTable t;
   t.genera.push_back({.name = "clear", .type = 0.0f, .points = {{0, 0, 1}, {1, 0, 1}}});
@@ -119,9 +119,54 @@ TEST(OccupiedBand, AnEmptyGenusMarchesNothing) {
   gpu::FrameParams p = shell_params();
   narrow_march(p, occupied_band(bands, 0.3f));
   EXPECT_EQ(p.clouds.march_bottom_m, p.clouds.march_top_m);
-  const glm::vec2 span =
-      gpu::shell_interval(p.camera.altitude_m, 0.5f, p.clouds.march_bottom_m, p.clouds.march_top_m);
-  EXPECT_GE(span.x, span.y);
+  for (float dir_y : {0.5f, -0.5f}) {
+    const glm::vec2 span =
+        gpu::march_interval(p.camera.altitude_m, dir_y, p.clouds.bottom_m, p.clouds.top_m,
+                            p.clouds.march_bottom_m, p.clouds.march_top_m, p.march.max_distance_m);
+    EXPECT_GE(span.x, span.y) << dir_y;
+  }
+}
+
+// From inside a band above the shell's bottom, a ray just below the horizontal leaves the band
+// through its bottom, passes under it and rises back into it (the ground curves away): the march
+// goes on to the cut at max_distance past the shell's entry, as the shell's own march did. A
+// steeper ray ends where it leaves the band's bottom; one from below starts at it.
+TEST(OccupiedBand, ARayThatDipsUnderTheBandRisesBackIntoIt) {
+  const float bottom = 1000, top = 11000, band_bottom = 4500, band_top = 5800, reach = 80000;
+  const glm::vec2 grazing =
+      gpu::march_interval(4550, -0.004f, bottom, top, band_bottom, band_top, reach);
+  const glm::vec2 first_pass = gpu::shell_interval(4550, -0.004f, band_bottom, band_top);
+  EXPECT_EQ(grazing.x, 0.0f);
+  EXPECT_LT(first_pass.y, 30000.0f);  // it leaves the band's bottom within 30 km...
+  EXPECT_FLOAT_EQ(grazing.y, reach);  // ...and is marched on to the cut
+  const glm::vec2 steep =
+      gpu::march_interval(4550, -0.3f, bottom, top, band_bottom, band_top, reach);
+  EXPECT_NEAR(steep.y, 50.0f / 0.3f, 1.0f);
+  const glm::vec2 up = gpu::march_interval(2000, 0.5f, bottom, top, band_bottom, band_top, reach);
+  EXPECT_NEAR(up.x, 2500.0f / 0.5f, 10.0f);  // less the ground's curvature
+  EXPECT_NEAR(up.y, 3800.0f / 0.5f, 10.0f);
+}
+
+// The scene's bands come from the LUT its shaders sample (scene_profile_lut, with its genus
+// type), and only with optimise.occupied_band do they narrow its frames.
+TEST(OccupiedBand, FollowsTheScenesTableGenusAndSwitch) {
+  Scene s = scene_defaults();
+  s.clouds.bottom_km = 1;
+  s.clouds.top_km = 11;
+  EXPECT_EQ(scene_profile_bands(s), nullptr);
+  s.clouds.profiles = "profiles/genera.json";
+  s.clouds.genus_type = 0.5f;
+  const std::shared_ptr<const ProfileBands> bands = scene_profile_bands(s);
+  ASSERT_NE(bands, nullptr);
+  gpu::FrameParams p = make_frame_params(s, 64, 36, 0, 0);
+  narrow_to_occupied_band(p, bands.get(), s);
+  EXPECT_NEAR(p.clouds.march_bottom_m, 1000 + 10000 * (0.36f - 1 / 127.0f), 80.0f);
+  EXPECT_NEAR(p.clouds.march_top_m, 1000 + 10000 * (0.47f + 1 / 127.0f), 80.0f);
+  s.optimise.occupied_band = false;
+  gpu::FrameParams off = make_frame_params(s, 64, 36, 0, 0);
+  narrow_to_occupied_band(off, bands.get(), s);
+  EXPECT_EQ(off.clouds.march_bottom_m, off.clouds.bottom_m);
+  EXPECT_EQ(off.clouds.march_top_m, off.clouds.top_m);
 }
 
 }  // namespace

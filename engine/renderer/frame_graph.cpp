@@ -19,7 +19,6 @@
 #include "passes/tonemap_pass.h"
 #include "renderer/frame_params.h"
 #include "renderer/occupied_band.h"
-#include "renderer/profile_lut.h"
 
 namespace nimbus {
 
@@ -43,18 +42,14 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
   auto rows =
       std::make_shared<FrameRows>(FrameRows{.first_ground_row = 0, .first_cloudless_row = h});
   const std::shared_ptr<const FrameRows> split = settings.split_at_horizon ? rows : nullptr;
-  // Where the profile table bound to the trace (the one of the scene the graph is built from, as
-  // the LUT) can put cloud, per weather type.
-  std::shared_ptr<const ProfileBands> bands;
-  if (names_profiles(scene))
-    bands = std::make_shared<ProfileBands>(profile_bands(scene_profile_lut(scene)));
+  // Where the LUT bound to the trace (the one of the scene the graph is built from) can put cloud.
+  const std::shared_ptr<const ProfileBands> bands = scene_profile_bands(scene);
   BufferHandle params = add_frame_params_pass(
       graph, [settings, atmosphere, rows, bands](uint64_t f, const gpu::FrameParams* previous) {
         const Scene& now = settings.live ? *settings.live : settings.scene;
         gpu::FrameParams p = make_frame_params(scene_at_frame(now, f), settings.width,
                                                settings.height, f, settings.debug_view);
-        if (bands && now.optimise.occupied_band)
-          narrow_march(p, occupied_band(*bands, now.clouds.genus_type));
+        narrow_to_occupied_band(p, bands.get(), now);
         p.atmosphere = atmosphere;
         link_previous(p, previous, !now.weather_states.empty());
         *rows = frame_rows(p, settings.height);

@@ -63,4 +63,14 @@ void narrow_march(gpu::FrameParams& p, HeightBand band) {
                  band.top >= 1.0f ? top : std::lerp(bottom, top, band.top));
 }
 
+std::shared_ptr<const ProfileBands> scene_profile_bands(const Scene& scene) {
+  if (!names_profiles(scene)) return nullptr;
+  return std::make_shared<ProfileBands>(profile_bands(scene_profile_lut(scene)));
+}
+
+void narrow_to_occupied_band(gpu::FrameParams& p, const ProfileBands* bands, const Scene& scene) {
+  if (bands && scene.optimise.occupied_band)
+    narrow_march(p, occupied_band(*bands, scene.clouds.genus_type));
+}
+
 }  // namespace nimbus

@@ -8,8 +8,10 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "io/scene.h"
 #include "renderer/profile_lut.h"
 #include "shared/gpu_params.h"
 
@@ -34,5 +36,14 @@ HeightBand occupied_band(const ProfileBands& bands, float genus_type);
 // The march of `p` narrowed to `band` of its shell (FrameParams.clouds.march_bottom_m and
 // march_top_m, and the adaptive steps' reference length); an empty band marches nothing.
 void narrow_march(gpu::FrameParams& p, HeightBand band);
+
+// The bands of the LUT the scene's shaders sample (scene_profile_lut), or none without a profile
+// table (the analytic gradients then span the shell). Loads and bakes the table: once per graph.
+std::shared_ptr<const ProfileBands> scene_profile_bands(const Scene& scene);
+
+// A frame's parameters `p`, made from `scene`, narrowed to the scene's occupied band where it has
+// bands and optimise.occupied_band is on. Every graph that marches the clouds calls it on every
+// frame's parameters (the real-time frame, the path-traced reference's shadow map).
+void narrow_to_occupied_band(gpu::FrameParams& p, const ProfileBands* bands, const Scene& scene);
 
 }  // namespace nimbus

@@ -14,6 +14,7 @@
 #include "renderer/frame_graph.h"
 #include "renderer/frame_limits.h"
 #include "renderer/frame_params.h"
+#include "renderer/occupied_band.h"
 #include "renderer/renderer.h"
 #include "shared/cloud_math.h"
 
@@ -49,9 +50,13 @@ ImageHandle add_reference_passes(RenderGraph& graph, const ReferenceRequest& req
   const uint32_t w = request.width, h = request.height;
   const Scene scene = request.scene;
   // Every dispatch sees the scene at frame 0: the same clouds, camera and sun throughout.
+  // Its cloud shadow map bakes the band the real-time frame's does; its own paths cross the whole
+  // shell (shell_span in reference.comp).
+  const std::shared_ptr<const ProfileBands> bands = scene_profile_bands(scene);
   BufferHandle params =
-      add_frame_params_pass(graph, [scene, w, h](uint64_t, const gpu::FrameParams*) {
+      add_frame_params_pass(graph, [scene, w, h, bands](uint64_t, const gpu::FrameParams*) {
         gpu::FrameParams p = make_frame_params(scene, w, h, 0, NIMBUS_VIEW_NONE);
+        narrow_to_occupied_band(p, bands.get(), scene);
         link_previous(p, nullptr);
         return p;
       });

@@ -98,12 +98,21 @@ NIMBUS_FN vec2 shell_interval(float altitude, float dir_y, float bottom, float t
 // The part of a ray the march crosses: inside the band [march_bottom, march_top] of the shell
 // [bottom, top] (the heights that can hold cloud, renderer/occupied_band.h; the shell itself
 // without a profile table), cut at `max_distance` past the point where the ray enters the shell,
-// so that a band does not let a ray reach further than the shell would.   [6.3]
+// so that a band does not let a ray reach further than the shell would. From inside or above a
+// band that starts above the shell's bottom, a ray just below the horizontal can dip under the
+// band and rise back into it further on (the ground curves away beneath it): it then marches on
+// through the gap to where it leaves the band's top, as the shell's march would have.   [6.3]
 NIMBUS_FN vec2 march_interval(float altitude, float dir_y, float bottom, float top,
                               float march_bottom, float march_top, float max_distance) {
   vec2 shell = shell_interval(altitude, dir_y, bottom, top);
   vec2 span = shell_interval(altitude, dir_y, march_bottom, march_top);
-  span.y = min(span.y, shell.x + max_distance);
+  float cap = shell.x + max_distance;
+  if (march_bottom > bottom && altitude >= march_bottom) {
+    vec2 under = ray_sphere(altitude, dir_y, march_bottom);
+    if (under.x <= under.y && under.x > 0.0f && under.y < min(shell.y, cap))
+      span.y = min(ray_sphere(altitude, dir_y, march_top).y, shell.y);
+  }
+  span.y = min(span.y, cap);
   return span;
 }
 

@@ -4,7 +4,8 @@
 // texel where its sun ray crosses the bottom; a point inside it the part of the layer above it.
 // The layer is the band of the shell the trace marches (FrameParams.clouds.march_bottom_m and
 // march_top_m: the heights a genus table can fill, else the shell), so its 16 steps fall in it.
-// Needs `f` (FrameParams) in scope. Metres, the cloud model's frame (camera above the origin).
+// Needs `f` (FrameParams) in scope. Metres, the cloud model's frame (the ground's sphere about a
+// centre under the world's origin).
 #ifndef NIMBUS_CLOUD_SHADOW_GLSL
 #define NIMBUS_CLOUD_SHADOW_GLSL
 #include "shared/cloud_math.h"

@@ -251,6 +251,18 @@ void store_cell(uvec2 cell, vec4 cloud, float distance_m, vec4 debug) {
   imageStore(debug_out, ivec2(cell), debug);
 }
 
+// The part of the ray from `origin` along `dir` the march crosses (march_interval), about the
+// Earth's centre under the world's origin, where height_of measures the density's heights: the
+// camera can stand kilometres off the origin (camera.east_km, north_km), and about a centre
+// under the camera the shell's heights would differ from the density's by ~d^2 / 2R at d from
+// the origin (80 m at 32 km, more than the band's margin of one LUT texel in a 10 km shell).
+vec2 cloud_march_span(vec3 origin, vec3 dir) {
+  float altitude = height_of(origin);
+  vec3 up = (origin + vec3(0.0, k_earth_radius_m, 0.0)) / (altitude + k_earth_radius_m);
+  return march_interval(altitude, dot(dir, up), f.clouds.bottom_m, f.clouds.top_m,
+                        f.clouds.march_bottom_m, f.clouds.march_top_m, f.march.max_distance_m);
+}
+
 void main() {
   uvec2 cell = gl_GlobalInvocationID.xy + uvec2(0, rows.first_row);
   uvec2 trace_size =
@@ -265,8 +277,7 @@ void main() {
                     uvec2(f.width, f.height) - 1u);
   vec3 dir = camera_ray(vec2(pixel) + 0.5, vec2(f.width, f.height));
   vec3 origin = f.camera.position;
-  vec2 span = march_interval(f.camera.altitude_m, dir.y, f.clouds.bottom_m, f.clouds.top_m,
-                             f.clouds.march_bottom_m, f.clouds.march_top_m, f.march.max_distance_m);
+  vec2 span = cloud_march_span(origin, dir);
 
   vec3 color = vec3(0.0);
   float transmittance = 1.0;
