@@ -63,8 +63,7 @@ inline uint32_t first_ground_row(const gpu::CameraBlock& camera, uint32_t height
 inline uint32_t first_cloudless_row(const gpu::FrameParams& p, uint32_t height) {
   const double off = std::hypot(double(p.camera.position.x), double(p.camera.position.z));
   const double r = double(gpu::k_earth_radius_m);
-  const float altitude =
-      off > 0.0 ? float(std::hypot(off, r + p.camera.position.y) - r) : p.camera.position.y;
+  const float altitude = float(std::hypot(off, r + p.camera.position.y) - r);  // exact at d = 0
   const float tilt = float(off / r);
   if (!camera_is_level(p.camera) || !(altitude < p.clouds.bottom_m)) return height;
   uint32_t row = height;

@@ -17,12 +17,18 @@ using testing::ValidationGuard;
 
 // The density view (1 - exp(-2 * integrated density / km)) of level rays, the two middle rows of
 // a narrow view, from a camera at `altitude_km` in the sky of genus `type`.
-double level_density(float type, float altitude_km) {
+// The genera table's sky in its tall shell (1-11 km), genus `type` over the whole sky.
+Scene genus_sky(float type) {
   Scene s = scene_defaults();
   s.clouds.bottom_km = 1;
   s.clouds.top_km = 11;
   s.clouds.profiles = "profiles/genera.json";
   s.clouds.genus_type = type;
+  return s;
+}
+
+double level_density(float type, float altitude_km) {
+  Scene s = genus_sky(type);
   s.clouds.coverage = 2;
   s.weather.coverage_bias = 1;  // overcast everywhere: the profile alone decides the height
   s.camera.altitude_m = altitude_km * 1000;
@@ -86,11 +92,7 @@ struct View {
 // Its density view, every pixel traced, the mean of `frames` jittered frames, with `steps` steps
 // per ray and the occupied band on or off.
 std::vector<float> altocumulus_density(const View& v, uint32_t steps, bool band, uint32_t frames) {
-  Scene s = scene_defaults();
-  s.clouds.bottom_km = 1;
-  s.clouds.top_km = 11;
-  s.clouds.profiles = "profiles/genera.json";
-  s.clouds.genus_type = 0.5f;
+  Scene s = genus_sky(0.5f);
   s.weather.cells = 6;
   s.weather.coverage_bias = 0.5f;
   s.camera.altitude_m = v.altitude_m;

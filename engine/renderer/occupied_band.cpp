@@ -9,22 +9,21 @@ namespace nimbus {
 
 ProfileBands profile_bands(const std::vector<uint8_t>& lut) {
   ProfileBands bands;
-  const float last = float(k_profile_lut_width - 1);
+  const int last_texel = int(k_profile_lut_width) - 1;
   for (uint32_t y = 0; y < k_profile_lut_height; ++y) {
-    int first = -1, final = -1;
-    for (uint32_t x = 0; x < k_profile_lut_width; ++x) {
-      if (lut[(size_t(y) * k_profile_lut_width + x) * 4] == 0) continue;
-      if (first < 0) first = int(x);
-      final = int(x);
-    }
-    if (first < 0) {
-      bands[y] = {.bottom = 1, .top = 0};
-      continue;
-    }
-    // Texel x's centre is height x / last, and a bilinear fetch between it and its neighbours
-    // sees it anywhere in between.
-    bands[y] = {.bottom = float(std::max(first - 1, 0)) / last,
-                .top = float(std::min(final + 1, int(last))) / last};
+    int lowest = -1, highest = -1;  // texels with a gradient above 0
+    for (int x = 0; x <= last_texel; ++x)
+      if (lut[(size_t(y) * k_profile_lut_width + size_t(x)) * 4] != 0) {
+        if (lowest < 0) lowest = x;
+        highest = x;
+      }
+    // Texel x's centre is height x / last_texel, and a bilinear fetch between it and its
+    // neighbours sees it anywhere in between. No such texel: an empty band.
+    bands[y] =
+        lowest < 0
+            ? HeightBand{.bottom = 1, .top = 0}
+            : HeightBand{.bottom = float(std::max(lowest - 1, 0)) / float(last_texel),
+                         .top = float(std::min(highest + 1, last_texel)) / float(last_texel)};
   }
   return bands;
 }
