@@ -35,13 +35,14 @@ struct CloudAtmosphere {
   ImageHandle irradiance;     // sky_irradiance_pass.h
   ImageHandle aerial;         // aerial_perspective_pass.h
 };
-// What the trace's pipeline is specialised for (cloud_trace.glsl's constants 0-3), fixed for the
-// graph's lifetime: code the scene cannot reach is left out of the pipeline.
+// What the trace's pipeline is specialised for (cloud_trace.glsl's constants 0-3 and 5), fixed for
+// the graph's lifetime: code the scene cannot reach is left out of the pipeline.
 struct CloudTraceSwitches {
   uint32_t flags = 0;       // NIMBUS_OPT_* bits of the scene (switch_flags, frame_params.h)
   bool lightning = false;   // lightning.enabled: flashes can light the clouds
   bool profiles = false;    // clouds.profiles names a table (the profile LUT is sampled)
   bool flat_bases = false;  // tests: without the base-darkening term (the reference's tests)
+  bool fetch_twice = false;  // `nimbus bench`: every counted fetch twice (FrameSettings)
 };
 // The start of both trace passes' names ("cloud trace (quarter)", "cloud trace clear
 // (quarter)"): `nimbus bench` times the passes that start with it.
@@ -76,6 +77,7 @@ inline CloudTraceOutputs add_cloud_trace_pass(
                        .specialise(2, switches.profiles ? 1u : 0u)
                        .specialise(3, switches.flat_bases ? 1u : 0u)
                        .specialise(4, part == RowPart::Beyond ? 1u : 0u)  // k_clear
+                       .specialise(5, switches.fetch_twice ? 1u : 0u)
                        .push<gpu::DispatchRows>()
                        .uniform_read(frame_params)
                        .sampled_read(textures.base, SamplerKind::LinearRepeat)

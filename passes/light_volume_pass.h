@@ -26,9 +26,10 @@ inline LightVolumeSize light_volume_size(uint32_t width, uint32_t height) {
 inline constexpr const char* k_light_volume_pass = "light volume";
 
 // Writes the light volume and adds the cones it evaluated to `counters` (cleared before).
+// `fetch_twice`: `nimbus bench`'s pricing of the counted fetches (FrameSettings.fetch_twice).
 inline ImageHandle add_light_volume_pass(RenderGraph& graph, BufferHandle frame_params,
                                          const CloudTextureHandles& textures, BufferHandle counters,
-                                         LightVolumeSize size) {
+                                         LightVolumeSize size, bool fetch_twice = false) {
   const ImageDesc desc{.width = size.across,
                        .height = size.layers,
                        .depth = size.across,
@@ -36,6 +37,7 @@ inline ImageHandle add_light_volume_pass(RenderGraph& graph, BufferHandle frame_
   ImageHandle volume = graph.create_image("light volume", desc);
   graph.add_pass(k_light_volume_pass)
       .shader("light_volume")
+      .specialise(0, fetch_twice ? 1u : 0u)  // k_fetch_twice
       .uniform_read(frame_params)
       .sampled_read(textures.base, SamplerKind::LinearRepeat)
       .sampled_read(textures.detail, SamplerKind::LinearRepeat)

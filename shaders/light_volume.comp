@@ -18,6 +18,9 @@ layout(set = 0, binding = 5, r32f) uniform writeonly image3D light_volume;
 layout(set = 0, binding = 6) buffer Counters { CloudCounters counters; };
 layout(set = 0, binding = 7) uniform sampler2D cloud_profiles;  // renderer/profile_lut.h
 
+// `nimbus bench`: every counted fetch taken twice (cloud_fetch in cloud_density.glsl).
+layout(constant_id = 0) const bool k_fetch_twice = false;
+#define NIMBUS_FETCH_TWICE k_fetch_twice
 #include "shared/cloud_density.glsl"
 
 void main() {

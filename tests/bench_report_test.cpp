@@ -41,6 +41,45 @@ TEST(BenchReport, FractionIsTheCloudPassRateOverTheFastestProbe) {
   EXPECT_NE(md.find("| 20.000 | 50 M |"), std::string::npos) << md;
 }
 
+// A cell measured with its fetches twice: the extra time over the cloud time is the in-place
+// share, and the fraction over it the fetch-bound ceiling. A second run that took no longer
+// prices nothing; cells not measured add no section.
+TEST(BenchReport, TheCeilingIsTheFractionOverTheFetchesShareInPlace) {
+  FetchProbeResult probe{.coherent = {1'000'000, 10.0}, .plane = {1'000'000, 5.0}};
+  gpu::CloudCounters c{};
+  c.steps = 100;
+  c.density_samples = 1000;  // 2000 3D fetches in 4 ms at a limit of 1e8/s: a fraction of 0.5%
+  FetchRate not_priced = fetch_rate(c, 4.0, probe);
+  EXPECT_EQ(not_priced.fetch_twice_ms, 0.0);
+  EXPECT_EQ(not_priced.in_place_share, 0.0);
+  EXPECT_EQ(not_priced.fetch_bound_ceiling, 0.0);
+  FetchRate r = fetch_rate(c, 4.0, probe, 5.0);  // the fetches take 1 of the 4 ms
+  EXPECT_DOUBLE_EQ(r.fraction, 0.005);
+  EXPECT_DOUBLE_EQ(r.fetch_twice_ms, 5.0);
+  EXPECT_DOUBLE_EQ(r.in_place_share, 0.25);
+  EXPECT_DOUBLE_EQ(r.fetch_bound_ceiling, 0.02);
+  FetchRate noise = fetch_rate(c, 4.0, probe, 3.9);  // the machine sped up in between
+  EXPECT_EQ(noise.in_place_share, 0.0);
+  EXPECT_EQ(noise.fetch_bound_ceiling, 0.0);
+
+  const std::string plain =
+      fetch_rate_markdown(probe, FetchRateTable{{"all"}, {"horizon"}, {{not_priced}}});
+  EXPECT_EQ(plain.find("cost in place"), std::string::npos) << plain;
+  const std::string md = fetch_rate_markdown(
+      probe, FetchRateTable{
+                 {"none", "all"}, {"horizon", "zenith"}, {{not_priced, not_priced}, {r, noise}}});
+  EXPECT_NE(md.find("### What the fetches cost in place"), std::string::npos) << md;
+  EXPECT_NE(md.find("| all | horizon | 4.00 | 5.00 | 25.0% | 0.5% | 2.0% |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| all | zenith | 4.00 | 3.90 | no extra time | 0.5% | - |"), std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("| none | horizon | 4.00 | 0.00 |"), std::string::npos) << "not measured";
+  const std::string svg = fetch_fraction_svg(FetchRateTable{
+      {"none", "all"}, {"horizon", "zenith"}, {{not_priced, not_priced}, {r, noise}}});
+  EXPECT_NE(svg.find("all, horizon: fetch-bound ceiling 2.0%"), std::string::npos) << svg;
+  EXPECT_EQ(svg.find("zenith: fetch-bound ceiling"), std::string::npos) << svg;
+}
+
 TEST(BenchReport, PassMedianSumsThePassesOfAPrefixPerFrame) {
   ProfileResult p;
   for (double ms : {3.0, 1.0, 2.0}) {

@@ -110,6 +110,15 @@ TEST(BenchFetchRate, ProbeIsPlausibleAndEveryFractionFollowsFromItsCounters) {
     const double share = (fetches_3d / probe + fetches_2d / probe_2d) / (cloud_ms * 1e-3);
     EXPECT_NEAR(num(row, "fetch_time_share"), share, 1e-4 * share);
     EXPECT_GT(num(row, "fetch_time_share"), num(row, "fraction_of_probe"));
+    // "no optimisation" and "all" are timed again with their fetches twice; the ceiling follows
+    // from the two times and the fraction.
+    const std::string config = row.at("configuration");
+    const double twice = num(row, "cloud_ms_fetches_twice");
+    EXPECT_EQ(twice > 0, config == "no optimisation" || config == "all");
+    const double in_place = twice > cloud_ms ? (twice - cloud_ms) / cloud_ms : 0.0;
+    EXPECT_NEAR(num(row, "in_place_fetch_share"), in_place, 1e-4 * in_place);
+    const double ceiling = in_place > 0 ? num(row, "fraction_of_probe") / in_place : 0.0;
+    EXPECT_NEAR(num(row, "fetch_bound_ceiling"), ceiling, 1e-4 * ceiling);
   }
 
   auto memory = read_csv(dir / "memory.csv");
@@ -131,7 +140,8 @@ TEST(BenchFetchRate, ProbeIsPlausibleAndEveryFractionFollowsFromItsCounters) {
   const std::string md = read_text(dir / "bench.md");
   for (const char* text :
        {"## Memory by resolution", "| 16x9 |", "| 32x18 |", "## Fetch rate",
-        "| coherent walks, level 0 (as the march's rays) |", "fetch_fraction.svg"})
+        "### What the fetches cost in place", "| coherent walks, level 0 (as the march's rays) |",
+        "fetch_fraction.svg"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
   const std::string svg = read_text(dir / "fetch_fraction.svg");
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);

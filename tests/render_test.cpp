@@ -146,6 +146,33 @@ TEST(Render, SplittingAtTheHorizonChangesNoPixel) {
   }
 }
 
+// `nimbus bench` prices the cloud passes' fetches by taking each twice (FrameSettings.fetch_twice,
+// cloud_fetch in shared/cloud_density.glsl): the second fetch must change no pixel and no count,
+// with and without the light volume (whose pass takes the cones' fetches twice too), or the
+// bench would time another picture.
+TEST(Render, TakingEveryFetchTwiceChangesNoPixel) {
+  ValidationGuard guard;
+  Scene volume = embedded_scene("bench-40");
+  volume.optimise.light_volume = true;
+  for (const Scene& scene : {default_scene(), volume}) {
+    SCOPED_TRACE(scene.optimise.light_volume ? "light volume" : "default");
+    FrameSettings once{.scene = scene, .width = 96, .height = 54};
+    FrameSettings twice = once;
+    twice.fetch_twice = true;
+    RenderResult a = renderer().render({.frame = once, .frames = 3});
+    RenderResult b = renderer().render({.frame = twice, .frames = 3});
+    EXPECT_EQ(a.ldr, b.ldr);
+    EXPECT_EQ(a.counters.rays, b.counters.rays);
+    EXPECT_EQ(a.counters.steps, b.counters.steps);
+    EXPECT_EQ(a.counters.density_samples, b.counters.density_samples);
+    EXPECT_EQ(a.counters.cheap_samples, b.counters.cheap_samples);
+    EXPECT_EQ(a.counters.light_samples, b.counters.light_samples);
+    EXPECT_EQ(a.counters.volume_samples, b.counters.volume_samples);
+    EXPECT_GT(a.counters.density_samples, 0u);
+    EXPECT_EQ(a.counters.volume_samples > 0, scene.optimise.light_volume);
+  }
+}
+
 // ---- optimisation switches ------------------------------------------------------------------
 
 Scene all_optimisations_off(Scene s) {

@@ -82,7 +82,14 @@ struct Cell {
   double ms = 0;
   double cloud_ms = 0;  // the cloud passes (the trace and the light volume), same frames
   gpu::CloudCounters counters{};
+  double fetch_twice_ms = 0;  // the cloud passes with every counted fetch twice; 0: not measured
 };
+
+// The configurations whose fetches are also priced in place (FrameSettings.fetch_twice): "no
+// optimisation", the pass that is mostly fetches, and "all", the one the speed goal names.
+bool priced(size_t config) {
+  return config == 0 || config + 1 == configs().size();
+}
 
 std::vector<std::pair<uint32_t, uint32_t>> parse_resolutions(const std::string& text) {
   std::vector<std::pair<uint32_t, uint32_t>> out;
@@ -177,8 +184,10 @@ int run_bench(const BenchOptions& options) {
                                   .height = h}},
                        "--resolutions " + std::to_string(w) + "x" + std::to_string(h));
   Progress progress("measurement");
+  size_t cells_per_round = 0;
+  for (size_t c = 0; c < configs().size(); ++c) cells_per_round += priced(c) ? 6 : 3;
   const uint32_t total =
-      static_cast<uint32_t>(configs().size() * 3 * options.rounds + resolutions.size() + 1);
+      static_cast<uint32_t>(cells_per_round * options.rounds + resolutions.size() + 1);
   uint32_t done = 0;
 
   std::vector<std::array<Cell, 3>> table(configs().size());
@@ -188,21 +197,33 @@ int run_bench(const BenchOptions& options) {
   for (uint32_t round = 0; round < options.rounds; ++round)
     for (size_t c = 0; c < configs().size(); ++c)
       for (int v = 0; v < 3; ++v) {
+        const FrameSettings frame{.scene = configured(k_views[v], configs()[c], options.sets),
+                                  .width = options.width,
+                                  .height = options.height};
         ProfileResult r =
-            renderer.profile({.frame = {.scene = configured(k_views[v], configs()[c], options.sets),
-                                        .width = options.width,
-                                        .height = options.height},
-                              .frames = options.frames},
-                             options.warmup);
+            renderer.profile({.frame = frame, .frames = options.frames}, options.warmup);
         std::vector<double> ms;
         for (const FrameTiming& f : r.frames) ms.push_back(f.gpu_ms);
         double cell_ms = median(ms);
-        if (round == 0 || cell_ms < table[c][v].ms)
-          table[c][v] = {cell_ms, pass_median_ms(r, {k_cloud_trace_pass, k_light_volume_pass}),
-                         r.counters};
+        Cell& cell = table[c][v];
+        if (round == 0 || cell_ms < cell.ms) {
+          cell.ms = cell_ms;
+          cell.cloud_ms = pass_median_ms(r, {k_cloud_trace_pass, k_light_volume_pass});
+          cell.counters = r.counters;
+        }
         device = r.device;
         driver = r.driver;
         progress(++done, total);
+        // Right after the cell itself, so that both see the machine alike.
+        if (priced(c)) {
+          FrameSettings twice = frame;
+          twice.fetch_twice = true;
+          const double twice_ms = pass_median_ms(
+              renderer.profile({.frame = twice, .frames = options.frames}, options.warmup),
+              {k_cloud_trace_pass, k_light_volume_pass});
+          if (round == 0 || twice_ms < cell.fetch_twice_ms) cell.fetch_twice_ms = twice_ms;
+          progress(++done, total);
+        }
       }
 
   // Cost of each pass by resolution, all optimisations on, the 40-degree view.
@@ -226,7 +247,8 @@ int run_bench(const BenchOptions& options) {
   for (const auto& row : table) {
     fetches.cells.emplace_back();
     for (const Cell& cell : row)
-      fetches.cells.back().push_back(fetch_rate(cell.counters, cell.cloud_ms, probe));
+      fetches.cells.back().push_back(
+          fetch_rate(cell.counters, cell.cloud_ms, probe, cell.fetch_twice_ms));
   }
 
   char date[32];
@@ -246,7 +268,8 @@ int run_bench(const BenchOptions& options) {
   csv << "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,"
          "light_samples,volume_samples,cloud_ms,fetches_3d,fetches_2d,fetches_3d_per_s,"
          "probe_3d_per_s,probe_coherent_3d_per_s,probe_cached_3d_per_s,probe_random_3d_per_s,"
-         "fraction_of_probe,probe_2d_per_s,fetch_time_share\n";
+         "fraction_of_probe,probe_2d_per_s,fetch_time_share,cloud_ms_fetches_twice,"
+         "in_place_fetch_share,fetch_bound_ceiling\n";
   for (size_t c = 0; c < table.size(); ++c) {
     md << "| " << configs()[c].name << " |";
     for (int v = 0; v < 3; ++v) {
@@ -263,7 +286,8 @@ int run_bench(const BenchOptions& options) {
       csv << "," << cell.cloud_ms << "," << f.fetches_3d << "," << f.fetches_2d << ","
           << f.per_second << "," << probe.limit() << "," << probe.coherent.per_second() << ","
           << probe.cached.per_second() << "," << probe.random.per_second() << "," << f.fraction
-          << "," << probe.plane.per_second() << "," << f.fetch_time_share << "\n";
+          << "," << probe.plane.per_second() << "," << f.fetch_time_share << "," << f.fetch_twice_ms
+          << "," << f.in_place_share << "," << f.fetch_bound_ceiling << "\n";
     }
     md << "\n";
   }

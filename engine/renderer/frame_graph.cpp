@@ -70,14 +70,16 @@ FrameGraph build_frame_graph(RenderGraph& graph, const FrameSettings& settings,
                                  sky_variant_of(scene), split);
   std::optional<ImageHandle> light;
   if (scene.optimise.light_volume)
-    light = add_light_volume_pass(graph, params, textures, frame.counters, light_volume_size(w, h));
+    light = add_light_volume_pass(graph, params, textures, frame.counters, light_volume_size(w, h),
+                                  settings.fetch_twice);
   CloudTraceOutputs trace = add_cloud_trace_pass(graph, params, textures, frame.counters, light,
                                                  {luts.transmittance, irradiance, aerial}, w, h,
                                                  temporal ? uint32_t(scene.temporal.block) : 1,
                                                  {.flags = switch_flags(scene),
                                                   .lightning = scene.lightning.enabled,
                                                   .profiles = names_profiles(scene),
-                                                  .flat_bases = settings.flat_bases},
+                                                  .flat_bases = settings.flat_bases,
+                                                  .fetch_twice = settings.fetch_twice},
                                                  split);
   ImageHandle clouds =
       temporal ? add_reprojection_pass(graph, params, trace, w, h, uint32_t(scene.temporal.block),

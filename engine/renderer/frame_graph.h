@@ -32,6 +32,10 @@ struct FrameSettings {
   // pipeline without the code those rows cannot need (passes/frame_rows.h). Tests: false draws
   // every row with the full pipelines, to check that the split changes no pixel.
   bool split_at_horizon = true;
+  // `nimbus bench`: the cloud trace and the light volume take every fetch the work counters
+  // count twice (cloud_fetch, shared/cloud_density.glsl). The picture and the counters do not
+  // change; the extra time is what those fetches cost in place.
+  bool fetch_twice = false;
 };
 
 struct FrameGraph {

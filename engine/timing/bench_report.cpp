@@ -39,7 +39,7 @@ double FetchProbeResult::limit() const {
 }
 
 FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
-                     const FetchProbeResult& probe) {
+                     const FetchProbeResult& probe, double fetch_twice_ms) {
   FetchRate r;
   r.fetches_3d = cloud_fetches_3d(counters);
   r.fetches_2d = cloud_fetches_2d(counters);
@@ -51,6 +51,11 @@ FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
   if (cloud_ms > 0 && limit > 0 && plane > 0)
     r.fetch_time_share =
         (double(r.fetches_3d) / limit + double(r.fetches_2d) / plane) / (cloud_ms * 1e-3);
+  r.fetch_twice_ms = fetch_twice_ms;
+  if (cloud_ms > 0 && fetch_twice_ms > cloud_ms) {
+    r.in_place_share = (fetch_twice_ms - cloud_ms) / cloud_ms;
+    r.fetch_bound_ceiling = r.fraction / r.in_place_share;
+  }
   return r;
 }
 
@@ -106,6 +111,31 @@ std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTa
          << fmt("%.1f", 100.0 * r.fetch_time_share) << "% |\n";
     }
   md << "\n![fetch-rate fraction](fetch_fraction.svg)\n";
+  bool priced = false;
+  for (const auto& row : table.cells)
+    for (const FetchRate& r : row) priced = priced || r.fetch_twice_ms > 0;
+  if (!priced) return md.str();
+  md << "\n### What the fetches cost in place\n\n"
+     << "These cells were measured a second time with every counted fetch taken twice "
+        "(`FrameSettings.fetch_twice`; the picture and the counters stay the same): the extra "
+        "time is what the fetches cost in the pass, at its own coherence and with its lanes' "
+        "divergence. The in-place share is that extra over the cloud time. The fetch-bound "
+        "ceiling, the fraction over the in-place share, is the fraction of a pass that did "
+        "nothing but these fetches, at what they cost here: no arithmetic and no bookkeeping. "
+        "A fraction can approach its ceiling, not pass it.\n\n"
+     << "| configuration | view | cloud passes ms | fetches twice ms | in-place share | of the "
+        "probe | fetch-bound ceiling |\n|---|---|---:|---:|---:|---:|---:|\n";
+  for (size_t c = 0; c < table.cells.size(); ++c)
+    for (size_t v = 0; v < table.cells[c].size(); ++v) {
+      const FetchRate& r = table.cells[c][v];
+      if (r.fetch_twice_ms <= 0) continue;
+      const bool measured = r.in_place_share > 0;
+      md << "| " << table.configurations[c] << " | " << table.views[v] << " | "
+         << fmt("%.2f", r.cloud_ms) << " | " << fmt("%.2f", r.fetch_twice_ms) << " | "
+         << (measured ? fmt("%.1f", 100.0 * r.in_place_share) + "%" : "no extra time") << " | "
+         << fmt("%.1f", 100.0 * r.fraction) << "% | "
+         << (measured ? fmt("%.1f", 100.0 * r.fetch_bound_ceiling) + "%" : "-") << " |\n";
+    }
   return md.str();
 }
 
@@ -113,7 +143,8 @@ std::string fetch_fraction_svg(const FetchRateTable& table) {
   const int width = 900, height = 420, left = 60, bottom = 150, top = 30;
   double max_percent = 100;
   for (const auto& row : table.cells)
-    for (const FetchRate& r : row) max_percent = std::max(max_percent, 100.0 * r.fraction);
+    for (const FetchRate& r : row)
+      max_percent = std::max({max_percent, 100.0 * r.fraction, 100.0 * r.fetch_bound_ceiling});
   const double scale = (height - bottom - top) / max_percent;
   const char* colors[3] = {"#4e79a7", "#f28e2b", "#59a14f"};
   std::ostringstream svg;
@@ -121,7 +152,7 @@ std::string fetch_fraction_svg(const FetchRateTable& table) {
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<text x=\"" << left << "\" y=\"18\" font-size=\"14\">Cloud pass 3D fetch rate, % of "
-      << "the device's probe rate (dashed: 50%)</text>\n";
+      << "the device's probe rate (dashed: 50%; outline: the fetch-bound ceiling)</text>\n";
   const double baseline = height - bottom;
   for (double tick = 0; tick <= max_percent + 1e-9; tick += 25) {
     const double y = baseline - tick * scale;
@@ -143,6 +174,13 @@ std::string fetch_fraction_svg(const FetchRateTable& table) {
           << "\" width=\"" << bar - 1 << "\" height=\"" << percent * scale << "\" fill=\""
           << colors[v % 3] << "\"><title>" << table.configurations[c] << ", " << table.views[v]
           << ": " << fmt("%.1f", percent) << "%</title></rect>\n";
+      const double ceiling = 100.0 * table.cells[c][v].fetch_bound_ceiling;
+      if (ceiling > 0)
+        svg << "<rect x=\"" << x0 + v * bar << "\" y=\"" << baseline - ceiling * scale
+            << "\" width=\"" << bar - 1 << "\" height=\"" << ceiling * scale
+            << "\" fill=\"none\" stroke=\"" << colors[v % 3] << "\" stroke-width=\"1.5\"><title>"
+            << table.configurations[c] << ", " << table.views[v] << ": fetch-bound ceiling "
+            << fmt("%.1f", ceiling) << "%</title></rect>\n";
     }
     svg << "<text transform=\"translate(" << x0 + group * 0.35 << "," << baseline + 12
         << ") rotate(40)\">" << table.configurations[c] << "</text>\n";

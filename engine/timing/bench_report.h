@@ -47,9 +47,20 @@ struct FetchRate {
   // (fetches_3d / limit + fetches_2d / plane rate) / cloud time: 1 would be a pass that does
   // nothing but fetch.
   double fetch_time_share = 0;
+  // The same cell with every counted fetch taken twice (FrameSettings.fetch_twice); 0 where it
+  // was not measured.
+  double fetch_twice_ms = 0;
+  // (fetch_twice_ms - cloud_ms) / cloud_ms: the part of the cloud time its fetches take where
+  // they stand, at their own coherence and with their lanes' divergence. 0 where not measured or
+  // where the second fetch added no time.
+  double in_place_share = 0;
+  // fraction / in_place_share: the fraction a pass would reach that did nothing but these
+  // fetches at their in-place cost (no arithmetic, no bookkeeping); the fraction can approach
+  // it, never pass it. 0 where in_place_share is.
+  double fetch_bound_ceiling = 0;
 };
 FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
-                     const FetchProbeResult& probe);
+                     const FetchProbeResult& probe, double fetch_twice_ms = 0);
 
 // Median GPU time over the frames of the passes whose name starts with one of `prefixes` (summed
 // per frame, when several do); 0 when none does.
@@ -62,10 +73,11 @@ struct FetchRateTable {
 };
 
 // "## Fetch rate" of bench.md: the probes' rates, then per cell the cloud passes' fetches,
-// time, rate, fraction of the probe and fetch-time share.
+// time, rate, fraction of the probe and fetch-time share; then, for the cells measured with
+// their fetches twice, the in-place share and the fetch-bound ceiling.
 std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTable& table);
 // Grouped bars of the fraction (percent of the probe), one group per configuration, with the
-// 50% line the speed goal names.
+// 50% line the speed goal names; an outline over a bar marks its fetch-bound ceiling.
 std::string fetch_fraction_svg(const FetchRateTable& table);
 
 // "## Memory by resolution" of bench.md and memory.csv: one row per resolution.

@@ -18,6 +18,30 @@
 #endif
 bool enabled(uint flag) { return (NIMBUS_FLAGS & flag) != 0u; }
 
+// The noise and weather fetches the work counters count (timing/fetch_counts.h; the trace's
+// light-volume read does the same in cloud_trace.glsl). With NIMBUS_FETCH_TWICE (a
+// specialisation constant of the trace and the light volume, set only by `nimbus bench`) each
+// is taken a second time, 0.37 texture units away: the pass's extra time is then what its
+// fetches cost in place, with its own coherence and divergence, which the probes cannot see.
+// The second result can only win where a filtered unorm texel (0 to 1) exceeds 2, which never
+// happens, so the picture and the counters are those of one fetch; but the compiler cannot
+// prove it and keeps the fetch. (Not `< 0`: a unorm texel is an unsigned integer converted,
+// which the compiler may know is never negative.)
+#ifndef NIMBUS_FETCH_TWICE
+#define NIMBUS_FETCH_TWICE false
+#endif
+#define NIMBUS_CLOUD_FETCH(Sampler, Coord)                 \
+  vec4 cloud_fetch(Sampler map, Coord at, float lod) {      \
+    vec4 value = textureLod(map, at, lod);                  \
+    if (NIMBUS_FETCH_TWICE) {                               \
+      vec4 again = textureLod(map, at + 0.37, lod);         \
+      if (again.x > 2.0) value = again;                     \
+    }                                                       \
+    return value;                                           \
+  }
+NIMBUS_CLOUD_FETCH(sampler2D, vec2)  // the weather map, the curl
+NIMBUS_CLOUD_FETCH(sampler3D, vec3)  // the base and detail noise
+
 // Work done by this invocation, added to the counters once at the end.
 uint n_steps = 0u, n_density = 0u, n_cheap = 0u, n_light = 0u;
 
@@ -40,7 +64,7 @@ Point locate(vec3 world) {
   // Wind moves the clouds; their tops lean further downwind (skew); a slow updraft.   [6.5]
   vec2 xz = world.xz - f.wind.offset_m - f.wind.direction * f.wind.skew_m * s.h;
   s.p = vec3(xz.x, height - f.wind.rise_m, xz.y);
-  s.weather = textureLod(weather_map, xz * f.weather.frequency, 0.0).rgb;
+  s.weather = cloud_fetch(weather_map, xz * f.weather.frequency, 0.0).rgb;
   // clouds.genus_type >= 0: one genus (profile row) for the whole sky.
   if (f.keys.clouds_genus_type >= 0.0) s.weather.b = f.keys.clouds_genus_type;
   s.profile = vec2(0.0, 1.0);
@@ -51,7 +75,7 @@ Point locate(vec3 world) {
 // The base shape, its height gradient from the profile LUT when the scene names a table, else
 // the classic analytic gradients (the default look, kept exactly).
 float base_at(Point s, float lod) {
-  vec4 noise = textureLod(base_noise, s.p * f.noise.base_frequency, lod);
+  vec4 noise = cloud_fetch(base_noise, s.p * f.noise.base_frequency, lod);
   float coverage = saturate(s.weather.r * f.clouds.coverage);
   if (NIMBUS_PROFILES) return base_density_graded(noise, s.profile.x, coverage);
   return base_density(noise, s.h, s.weather.b, coverage);
@@ -65,9 +89,9 @@ float density_from_base(Point s, float base, float lod) {
     return 0.0;
   }
   ++n_density;
-  vec2 curl = textureLod(noise_2d, s.p.xz * f.noise.curl_frequency, 0.0).rg * 2.0 - 1.0;
+  vec2 curl = cloud_fetch(noise_2d, s.p.xz * f.noise.curl_frequency, 0.0).rg * 2.0 - 1.0;
   vec3 q = s.p + vec3(curl.x, 0.0, curl.y) * f.noise.curl_strength_m * (1.0 - s.h);
-  vec3 detail = textureLod(detail_noise, q * f.noise.detail_frequency, lod).rgb;
+  vec3 detail = cloud_fetch(detail_noise, q * f.noise.detail_frequency, lod).rgb;
   float erosion = NIMBUS_PROFILES ? f.clouds.erosion * s.profile.y : f.clouds.erosion;
   return eroded_density(base, detail, s.h, erosion) * f.clouds.density;
 }

@@ -42,9 +42,13 @@ layout(constant_id = 3) const bool k_flat_bases = false;
 // Rows of cells whose rays cannot meet the cloud layer (passes/frame_rows.h): this pipeline
 // writes them what a ray that misses the shell writes, and has none of the march's code.
 layout(constant_id = 4) const bool k_clear = false;
+// `nimbus bench`: every counted fetch taken twice, to price the fetches where they stand
+// (cloud_fetch in cloud_density.glsl; FrameSettings.fetch_twice).
+layout(constant_id = 5) const bool k_fetch_twice = false;
 layout(push_constant) uniform Push { DispatchRows rows; };
 #define NIMBUS_FLAGS k_flags
 #define NIMBUS_PROFILES k_profiles
+#define NIMBUS_FETCH_TWICE k_fetch_twice
 
 #include "shared/sky.glsl"
 
@@ -96,7 +100,14 @@ float far_light_depth(vec3 world, float h) {
   ++n_volume;
   vec3 uvw = light_volume_uvw(world.xz - f.camera.position.xz, h, f.march.max_distance_m,
                               vec3(textureSize(light_volume, 0)));
-  return textureLod(light_volume, uvw, 0.0).r;
+  float depth = textureLod(light_volume, uvw, 0.0).r;
+  // NIMBUS_FETCH_TWICE: as cloud_fetch (cloud_density.glsl), but the volume holds optical
+  // depths in metres, floats that can pass 2 and are never negative.
+  if (NIMBUS_FETCH_TWICE) {
+    float again = textureLod(light_volume, uvw + 0.37, 0.0).r;
+    if (again < 0.0) depth = again;
+  }
+  return depth;
 }
 #else
 const int k_cone_count = 7;
