@@ -1,9 +1,11 @@
 // Cloud shadows on the GPU (lavapipe in CI, validation and synchronization validation on): the
-// ground under a cloud is darker than the open ground beside it, and under a full overcast the
-// air around the sun does not glow (the aerial perspective is in the clouds' shadow).
+// ground under a cloud is darker than the open ground beside it, also under a thin genus whose
+// band alone the shadow map marches, and under a full overcast the air around the sun does not
+// glow (the aerial perspective is in the clouds' shadow).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/packing.hpp>
 
@@ -62,6 +64,36 @@ TEST(CloudShadow, GroundUnderACloudIsDarkerThanTheOpenGroundBesideIt) {
   const double left = bare.columns(0, w / 4), right = bare.columns(3 * w / 4, w);
   EXPECT_NEAR(right / left, 1.0, 0.1) << left << " vs " << right;
   EXPECT_NEAR(left / open, 1.0, 0.1) << "the open ground is lit as if there were no clouds";
+}
+
+// A thin genus high in a tall shell: altocumulus fills 0.36-0.47 of a 1-11 km shell (4.6-5.7
+// km). The shadow map marches only the band its genus can fill (optimise.occupied_band,
+// renderer/occupied_band.h), so its 16 steps fall in the layer; the sun nearly overhead keeps
+// the shadow's edge within 0.2 km of the cloud's. The ground under the cloud gets as much light
+// as with the whole shell marched (16 steps of 625 m: two in the layer, which on average sample
+// its depth well; 0.7% apart), and a band that missed part of the layer fails: one 600 m too
+// low lets 28% more light through.
+TEST(CloudShadow, AThinGenusLayerShadesTheGroundThroughItsBand) {
+  ValidationGuard guard;
+  Scene s = half_covered(fresh_test_folder("cloud_shadow_band"));
+  s.clouds.bottom_km = 1;
+  s.clouds.top_km = 11;
+  s.clouds.profiles = "profiles/genera.json";  // the shipped table
+  s.clouds.genus_type = 0.5f;                  // altocumulus
+  s.sun.elevation_deg = 88;
+  s.clouds.extinction_per_km = 2;  // thin enough that the ground under it keeps some sun
+  const uint32_t w = 96, h = 54;
+  const Hdr band = render_hdr(s, w, h);
+  s.optimise.occupied_band = false;
+  const Hdr shell = render_hdr(s, w, h);
+  const double open = band.columns(0, w / 4), under = band.columns(3 * w / 4, w);
+  const double open_shell = shell.columns(0, w / 4), under_shell = shell.columns(3 * w / 4, w);
+  std::printf("open %.4f, under %.4f with the band; open %.4f, under %.4f with the shell\n", open,
+              under, open_shell, under_shell);
+  ASSERT_GT(open, 0.0);
+  EXPECT_LT(under, 0.75 * open);
+  EXPECT_NEAR(under / under_shell, 1.0, 0.03) << "the band loses none of the layer's shadow";
+  EXPECT_NEAR(open_shell / open, 1.0, 0.01) << "the open ground is the same either way";
 }
 
 // Under a full stratus deck, facing the sun 20 degrees up: the sky around the sun's direction is
