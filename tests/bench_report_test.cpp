@@ -61,6 +61,9 @@ TEST(BenchReport, TheCeilingIsTheFractionOverTheFetchesShareInPlace) {
   FetchRate noise = fetch_rate(c, 4.0, probe, 3.9);  // the machine sped up in between
   EXPECT_EQ(noise.in_place_share, 0.0);
   EXPECT_EQ(noise.fetch_bound_ceiling, 0.0);
+  // 2.5% more is within the noise (k_min_in_place_share): a ceiling of 20% would be made up.
+  EXPECT_EQ(fetch_rate(c, 4.0, probe, 4.1).fetch_bound_ceiling, 0.0);
+  EXPECT_NEAR(fetch_rate(c, 4.0, probe, 4.2).in_place_share, 0.05, 1e-12);
 
   const std::string plain =
       fetch_rate_markdown(probe, FetchRateTable{{"all"}, {"horizon"}, {{not_priced}}});
@@ -71,7 +74,7 @@ TEST(BenchReport, TheCeilingIsTheFractionOverTheFetchesShareInPlace) {
   EXPECT_NE(md.find("### What the fetches cost in place"), std::string::npos) << md;
   EXPECT_NE(md.find("| all | horizon | 4.00 | 5.00 | 25.0% | 0.5% | 2.0% |"), std::string::npos)
       << md;
-  EXPECT_NE(md.find("| all | zenith | 4.00 | 3.90 | no extra time | 0.5% | - |"), std::string::npos)
+  EXPECT_NE(md.find("| all | zenith | 4.00 | 3.90 | under 5% | 0.5% | - |"), std::string::npos)
       << md;
   EXPECT_EQ(md.find("| none | horizon | 4.00 | 0.00 |"), std::string::npos) << "not measured";
   const std::string svg = fetch_fraction_svg(FetchRateTable{

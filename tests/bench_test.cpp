@@ -115,7 +115,8 @@ TEST(BenchFetchRate, ProbeIsPlausibleAndEveryFractionFollowsFromItsCounters) {
     const std::string config = row.at("configuration");
     const double twice = num(row, "cloud_ms_fetches_twice");
     EXPECT_EQ(twice > 0, config == "no optimisation" || config == "all");
-    const double in_place = twice > cloud_ms ? (twice - cloud_ms) / cloud_ms : 0.0;
+    const double in_place =
+        twice >= cloud_ms * (1 + k_min_in_place_share) ? (twice - cloud_ms) / cloud_ms : 0.0;
     EXPECT_NEAR(num(row, "in_place_fetch_share"), in_place, 1e-4 * in_place);
     const double ceiling = in_place > 0 ? num(row, "fraction_of_probe") / in_place : 0.0;
     EXPECT_NEAR(num(row, "fetch_bound_ceiling"), ceiling, 1e-4 * ceiling);

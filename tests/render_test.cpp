@@ -168,6 +168,8 @@ TEST(Render, TakingEveryFetchTwiceChangesNoPixel) {
     EXPECT_EQ(a.counters.cheap_samples, b.counters.cheap_samples);
     EXPECT_EQ(a.counters.light_samples, b.counters.light_samples);
     EXPECT_EQ(a.counters.volume_samples, b.counters.volume_samples);
+    EXPECT_EQ(a.counters.passes, b.counters.passes);
+    EXPECT_EQ(a.counters.subgroup_passes, b.counters.subgroup_passes);
     EXPECT_GT(a.counters.density_samples, 0u);
     EXPECT_EQ(a.counters.volume_samples > 0, scene.optimise.light_volume);
   }

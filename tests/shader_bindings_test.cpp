@@ -7,6 +7,7 @@
 #include <nimbus_shaders.h>
 #include <nimbus_test_shaders.h>
 
+#include <algorithm>
 #include <set>
 
 #include "graph/shader_check.h"
@@ -28,8 +29,9 @@ ImageHandle profile_lut_stand_in(RenderGraph& graph) {
 }
 
 // The frame `nimbus render` builds on its first run: noise bake with mip chains, weather map,
-// then the frame passes.
-RenderGraph real_frame(bool temporal, uint32_t debug_view, bool light_volume = false) {
+// then the frame passes. `fetch_twice`: FrameSettings.fetch_twice (`nimbus bench`).
+RenderGraph real_frame(bool temporal, uint32_t debug_view, bool light_volume = false,
+                       bool fetch_twice = false) {
   RenderGraph graph;
   CloudTextureHandles textures;
   add_noise_bake_passes(graph, textures);
@@ -39,6 +41,7 @@ RenderGraph real_frame(bool temporal, uint32_t debug_view, bool light_volume = f
   settings.scene.temporal.enabled = temporal;
   settings.scene.optimise.light_volume = light_volume;
   settings.debug_view = debug_view;
+  settings.fetch_twice = fetch_twice;
   build_frame_graph(graph, settings, textures);
   return graph;
 }
@@ -59,6 +62,34 @@ TEST(ShaderBindings, EveryShaderHasItsReflectionEmbedded) {
     EXPECT_NO_THROW(parse_reflection(shaders::reflection(name)));
   }
   EXPECT_TRUE(shaders::reflection("no such shader").empty());
+}
+
+// FrameSettings.fetch_twice (`nimbus bench`'s pricing of the fetches) reaches the pipelines it
+// is for: both row parts of the trace (constant 5) and the light volume (constant 0), and no
+// other pass; off, they carry 0. Render.TakingEveryFetchTwiceChangesNoPixel checks the pictures.
+TEST(ShaderBindings, FetchTwiceSpecialisesTheTraceAndTheLightVolume) {
+  for (bool twice : {false, true}) {
+    SCOPED_TRACE(twice ? "fetch twice" : "once");
+    const RenderGraph graph = real_frame(true, NIMBUS_VIEW_NONE, true, twice);
+    std::set<std::string> specialised;
+    for (const PassDecl& pass : graph.passes()) {
+      const uint32_t id = pass.shader == "light_volume" ? 0u : 5u;
+      const bool traces = pass.name.rfind("cloud trace", 0) == 0;
+      if (!traces && pass.shader != "light_volume") continue;
+      specialised.insert(pass.name);
+      const auto it = std::find_if(pass.constants.begin(), pass.constants.end(),
+                                   [&](const SpecialisationConstant& c) { return c.id == id; });
+      ASSERT_NE(it, pass.constants.end()) << pass.name;
+      EXPECT_EQ(it->value, twice ? 1u : 0u) << pass.name;
+    }
+    EXPECT_EQ(specialised, (std::set<std::string>{"cloud trace (quarter)",
+                                                  "cloud trace clear (quarter)", "light volume"}));
+    EXPECT_EQ(check_shaders(graph, &shaders::reflection), [&] {
+      size_t n = 0;
+      for (const PassDecl& pass : graph.passes()) n += !pass.shader.empty();
+      return n;
+    }());
+  }
 }
 
 TEST(ShaderBindings, ReflectionGivesBindingsTypesAndPushConstantSizes) {

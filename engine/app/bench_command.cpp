@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <ctime>
 #include <functional>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -87,8 +88,10 @@ struct Cell {
 
 // The configurations whose fetches are also priced in place (FrameSettings.fetch_twice): "no
 // optimisation", the pass that is mostly fetches, and "all", the one the speed goal names.
-bool priced(size_t config) {
-  return config == 0 || config + 1 == configs().size();
+// Not with lightning (a --set): the flashes' lookups would be taken twice too, and they are
+// not counted.
+bool priced(size_t config, bool lightning) {
+  return !lightning && (config == 0 || config + 1 == configs().size());
 }
 
 std::vector<std::pair<uint32_t, uint32_t>> parse_resolutions(const std::string& text) {
@@ -184,8 +187,13 @@ int run_bench(const BenchOptions& options) {
                                   .height = h}},
                        "--resolutions " + std::to_string(w) + "x" + std::to_string(h));
   Progress progress("measurement");
+  const bool lightning = configured(k_views[0], configs()[0], options.sets).lightning.enabled;
+  if (lightning)
+    std::fprintf(stderr,
+                 "note: lightning is on, so the fetches are not priced in place (the flashes' "
+                 "lookups would be taken twice too, and they are not counted)\n");
   size_t cells_per_round = 0;
-  for (size_t c = 0; c < configs().size(); ++c) cells_per_round += priced(c) ? 6 : 3;
+  for (size_t c = 0; c < configs().size(); ++c) cells_per_round += priced(c, lightning) ? 6 : 3;
   const uint32_t total =
       static_cast<uint32_t>(cells_per_round * options.rounds + resolutions.size() + 1);
   uint32_t done = 0;
@@ -206,7 +214,8 @@ int run_bench(const BenchOptions& options) {
         for (const FrameTiming& f : r.frames) ms.push_back(f.gpu_ms);
         double cell_ms = median(ms);
         Cell& cell = table[c][v];
-        if (round == 0 || cell_ms < cell.ms) {
+        const bool fastest = round == 0 || cell_ms < cell.ms;
+        if (fastest) {
           cell.ms = cell_ms;
           cell.cloud_ms = pass_median_ms(r, {k_cloud_trace_pass, k_light_volume_pass});
           cell.counters = r.counters;
@@ -214,14 +223,15 @@ int run_bench(const BenchOptions& options) {
         device = r.device;
         driver = r.driver;
         progress(++done, total);
-        // Right after the cell itself, so that both see the machine alike.
-        if (priced(c)) {
+        // Right after the cell itself, so that both see the machine alike; kept with the round
+        // the cell keeps, so that the two times always come from one round.
+        if (priced(c, lightning)) {
           FrameSettings twice = frame;
           twice.fetch_twice = true;
           const double twice_ms = pass_median_ms(
               renderer.profile({.frame = twice, .frames = options.frames}, options.warmup),
               {k_cloud_trace_pass, k_light_volume_pass});
-          if (round == 0 || twice_ms < cell.fetch_twice_ms) cell.fetch_twice_ms = twice_ms;
+          if (fastest) cell.fetch_twice_ms = twice_ms;
           progress(++done, total);
         }
       }
@@ -255,6 +265,7 @@ int run_bench(const BenchOptions& options) {
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
   std::ostringstream md, csv;
+  csv << std::setprecision(12);  // the in-place share is a difference of two of these times
   md << "# Nimbus benchmark\n\n"
      << "Device: " << device << " (" << driver << "). Date: " << date << ". Resolution "
      << options.width << "x" << options.height << "; each cell is the median GPU time of "

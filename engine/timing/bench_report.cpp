@@ -52,7 +52,7 @@ FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
     r.fetch_time_share =
         (double(r.fetches_3d) / limit + double(r.fetches_2d) / plane) / (cloud_ms * 1e-3);
   r.fetch_twice_ms = fetch_twice_ms;
-  if (cloud_ms > 0 && fetch_twice_ms > cloud_ms) {
+  if (cloud_ms > 0 && fetch_twice_ms >= cloud_ms * (1 + k_min_in_place_share)) {
     r.in_place_share = (fetch_twice_ms - cloud_ms) / cloud_ms;
     r.fetch_bound_ceiling = r.fraction / r.in_place_share;
   }
@@ -122,7 +122,10 @@ std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTa
         "divergence. The in-place share is that extra over the cloud time. The fetch-bound "
         "ceiling, the fraction over the in-place share, is the fraction of a pass that did "
         "nothing but these fetches, at what they cost here: no arithmetic and no bookkeeping. "
-        "A fraction can approach its ceiling, not pass it.\n\n"
+        "A fraction can approach its ceiling, and passes it only if the second fetches took "
+        "longer than the first. An extra under "
+     << fmt("%.0f", 100.0 * k_min_in_place_share)
+     << "% is within a timing's noise and prices nothing.\n\n"
      << "| configuration | view | cloud passes ms | fetches twice ms | in-place share | of the "
         "probe | fetch-bound ceiling |\n|---|---|---:|---:|---:|---:|---:|\n";
   for (size_t c = 0; c < table.cells.size(); ++c)
@@ -132,8 +135,9 @@ std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTa
       const bool measured = r.in_place_share > 0;
       md << "| " << table.configurations[c] << " | " << table.views[v] << " | "
          << fmt("%.2f", r.cloud_ms) << " | " << fmt("%.2f", r.fetch_twice_ms) << " | "
-         << (measured ? fmt("%.1f", 100.0 * r.in_place_share) + "%" : "no extra time") << " | "
-         << fmt("%.1f", 100.0 * r.fraction) << "% | "
+         << (measured ? fmt("%.1f", 100.0 * r.in_place_share) + "%"
+                      : fmt("under %.0f%%", 100.0 * k_min_in_place_share))
+         << " | " << fmt("%.1f", 100.0 * r.fraction) << "% | "
          << (measured ? fmt("%.1f", 100.0 * r.fetch_bound_ceiling) + "%" : "-") << " |\n";
     }
   return md.str();

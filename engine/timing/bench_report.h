@@ -52,13 +52,16 @@ struct FetchRate {
   double fetch_twice_ms = 0;
   // (fetch_twice_ms - cloud_ms) / cloud_ms: the part of the cloud time its fetches take where
   // they stand, at their own coherence and with their lanes' divergence. 0 where not measured or
-  // where the second fetch added no time.
+  // where the second fetch added less than k_min_in_place_share: that is the noise of a timing,
+  // and would make the ceiling soar.
   double in_place_share = 0;
   // fraction / in_place_share: the fraction a pass would reach that did nothing but these
-  // fetches at their in-place cost (no arithmetic, no bookkeeping); the fraction can approach
-  // it, never pass it. 0 where in_place_share is.
+  // fetches at their in-place cost (no arithmetic, no bookkeeping). The fraction stays under it
+  // while the second fetches take no longer than the first (in_place_share <= 1). 0 where
+  // in_place_share is.
   double fetch_bound_ceiling = 0;
 };
+inline constexpr double k_min_in_place_share = 0.05;
 FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
                      const FetchProbeResult& probe, double fetch_twice_ms = 0);
 

@@ -23,10 +23,12 @@ bool enabled(uint flag) { return (NIMBUS_FLAGS & flag) != 0u; }
 // specialisation constant of the trace and the light volume, set only by `nimbus bench`) each
 // is taken a second time, 0.37 texture units away: the pass's extra time is then what its
 // fetches cost in place, with its own coherence and divergence, which the probes cannot see.
-// The second result can only win where a filtered unorm texel (0 to 1) exceeds 2, which never
-// happens, so the picture and the counters are those of one fetch; but the compiler cannot
-// prove it and keeps the fetch. (Not `< 0`: a unorm texel is an unsigned integer converted,
-// which the compiler may know is never negative.)
+// The second result can only win where a channel of a filtered unorm texel (0 to 1) exceeds 2,
+// which never happens, so the picture and the counters are those of one fetch; but the compiler
+// cannot prove it and keeps the fetch, all four channels of it. (Not `< 0`: a unorm texel is an
+// unsigned integer converted, which the compiler may know is never negative.) The lightning's
+// lookups (bolt_gates, flash_light in cloud_trace.glsl) go through here too, uncounted, so the
+// bench does not price scenes with lightning.
 #ifndef NIMBUS_FETCH_TWICE
 #define NIMBUS_FETCH_TWICE false
 #endif
@@ -35,7 +37,7 @@ bool enabled(uint flag) { return (NIMBUS_FLAGS & flag) != 0u; }
     vec4 value = textureLod(map, at, lod);                  \
     if (NIMBUS_FETCH_TWICE) {                               \
       vec4 again = textureLod(map, at + 0.37, lod);         \
-      if (again.x > 2.0) value = again;                     \
+      if (any(greaterThan(again, vec4(2.0)))) value = again; \
     }                                                       \
     return value;                                           \
   }

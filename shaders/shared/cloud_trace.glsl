@@ -102,9 +102,10 @@ float far_light_depth(vec3 world, float h) {
                               vec3(textureSize(light_volume, 0)));
   float depth = textureLod(light_volume, uvw, 0.0).r;
   // NIMBUS_FETCH_TWICE: as cloud_fetch (cloud_density.glsl), but the volume holds optical
-  // depths in metres, floats that can pass 2 and are never negative.
+  // depths in metres, floats that can pass 2 and are never negative. Wrapped by hand: the
+  // volume is clamped, and a shifted read past a face would read the face, cheaper than a read.
   if (NIMBUS_FETCH_TWICE) {
-    float again = textureLod(light_volume, uvw + 0.37, 0.0).r;
+    float again = textureLod(light_volume, fract(uvw + 0.37), 0.0).r;
     if (again < 0.0) depth = again;
   }
   return depth;
