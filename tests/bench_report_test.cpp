@@ -41,33 +41,43 @@ TEST(BenchReport, FractionIsTheCloudPassRateOverTheFastestProbe) {
   EXPECT_NE(md.find("| 20.000 | 50 M |"), std::string::npos) << md;
 }
 
-// A cell measured with its fetches twice: the extra time over the cloud time is the in-place
-// share, and the fraction over it the fetch-bound ceiling. A second run that took no longer
-// prices nothing; cells not measured add no section.
+// A cell measured with its fetches twice: the extra time over the same round's cloud time is
+// the in-place share, and the fraction over it the fetch-bound ceiling. A second run that took
+// no longer, or under 5% longer, prices nothing; cells not measured add no section.
 TEST(BenchReport, TheCeilingIsTheFractionOverTheFetchesShareInPlace) {
   FetchProbeResult probe{.coherent = {1'000'000, 10.0}, .plane = {1'000'000, 5.0}};
   gpu::CloudCounters c{};
   c.steps = 100;
   c.density_samples = 1000;  // 2000 3D fetches in 4 ms at a limit of 1e8/s: a fraction of 0.5%
   FetchRate not_priced = fetch_rate(c, 4.0, probe);
-  EXPECT_EQ(not_priced.fetch_twice_ms, 0.0);
+  EXPECT_EQ(not_priced.pricing.twice_ms, 0.0);
   EXPECT_EQ(not_priced.in_place_share, 0.0);
   EXPECT_EQ(not_priced.fetch_bound_ceiling, 0.0);
-  FetchRate r = fetch_rate(c, 4.0, probe, 5.0);  // the fetches take 1 of the 4 ms
+  // The fetches take 1 of the 4 ms; the round priced took 4.0 ms once, as did the cell's own.
+  FetchRate r = fetch_rate(c, 4.0, probe, {4.0, 5.0});
   EXPECT_DOUBLE_EQ(r.fraction, 0.005);
-  EXPECT_DOUBLE_EQ(r.fetch_twice_ms, 5.0);
+  EXPECT_DOUBLE_EQ(r.pricing.twice_ms, 5.0);
   EXPECT_DOUBLE_EQ(r.in_place_share, 0.25);
   EXPECT_DOUBLE_EQ(r.fetch_bound_ceiling, 0.02);
-  FetchRate noise = fetch_rate(c, 4.0, probe, 3.9);  // the machine sped up in between
+  FetchRate noise = fetch_rate(c, 4.0, probe, {4.0, 3.9});  // the machine sped up in between
   EXPECT_EQ(noise.in_place_share, 0.0);
   EXPECT_EQ(noise.fetch_bound_ceiling, 0.0);
   // 2.5% more is within the noise (k_min_in_place_share): a ceiling of 20% would be made up.
-  EXPECT_EQ(fetch_rate(c, 4.0, probe, 4.1).fetch_bound_ceiling, 0.0);
-  EXPECT_NEAR(fetch_rate(c, 4.0, probe, 4.2).in_place_share, 0.05, 1e-12);
+  EXPECT_EQ(fetch_rate(c, 4.0, probe, {4.0, 4.1}).fetch_bound_ceiling, 0.0);
+  EXPECT_NEAR(fetch_rate(c, 4.0, probe, {4.0, 4.25}).in_place_share, 0.0625, 1e-12);
+  // The share is the priced round's own; the fraction the cell's (here a faster round's).
+  FetchRate other_round = fetch_rate(c, 4.0, probe, {5.0, 6.0});
+  EXPECT_DOUBLE_EQ(other_round.in_place_share, 0.2);
+  EXPECT_DOUBLE_EQ(other_round.fetch_bound_ceiling, 0.005 / 0.2);
 
   const std::string plain =
       fetch_rate_markdown(probe, FetchRateTable{{"all"}, {"horizon"}, {{not_priced}}});
   EXPECT_EQ(plain.find("cost in place"), std::string::npos) << plain;
+  FetchRateTable lightning{{"all"}, {"horizon"}, {{not_priced}}};
+  lightning.unpriced = "lightning is on.";
+  const std::string says = fetch_rate_markdown(probe, lightning);
+  EXPECT_NE(says.find("The fetches were not priced in place: lightning is on."), std::string::npos)
+      << says;
   const std::string md = fetch_rate_markdown(
       probe, FetchRateTable{
                  {"none", "all"}, {"horizon", "zenith"}, {{not_priced, not_priced}, {r, noise}}});

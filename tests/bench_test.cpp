@@ -111,12 +111,14 @@ TEST(BenchFetchRate, ProbeIsPlausibleAndEveryFractionFollowsFromItsCounters) {
     EXPECT_NEAR(num(row, "fetch_time_share"), share, 1e-4 * share);
     EXPECT_GT(num(row, "fetch_time_share"), num(row, "fraction_of_probe"));
     // "no optimisation" and "all" are timed again with their fetches twice; the ceiling follows
-    // from the two times and the fraction.
+    // from the two times of the round priced and the cell's fraction.
     const std::string config = row.at("configuration");
+    const double once = num(row, "cloud_ms_priced_once");
     const double twice = num(row, "cloud_ms_fetches_twice");
     EXPECT_EQ(twice > 0, config == "no optimisation" || config == "all");
+    EXPECT_EQ(once > 0, twice > 0) << "the two times of one round";
     const double in_place =
-        twice >= cloud_ms * (1 + k_min_in_place_share) ? (twice - cloud_ms) / cloud_ms : 0.0;
+        once > 0 && twice >= once * (1 + k_min_in_place_share) ? (twice - once) / once : 0.0;
     EXPECT_NEAR(num(row, "in_place_fetch_share"), in_place, 1e-4 * in_place);
     const double ceiling = in_place > 0 ? num(row, "fraction_of_probe") / in_place : 0.0;
     EXPECT_NEAR(num(row, "fetch_bound_ceiling"), ceiling, 1e-4 * ceiling);

@@ -69,10 +69,10 @@ TEST(CloudShadow, GroundUnderACloudIsDarkerThanTheOpenGroundBesideIt) {
 // A thin genus high in a tall shell: altocumulus fills 0.36-0.47 of a 1-11 km shell (4.6-5.7
 // km). The shadow map marches only the band its genus can fill (optimise.occupied_band,
 // renderer/occupied_band.h), so its 16 steps fall in the layer; the sun nearly overhead keeps
-// the shadow's edge within 0.2 km of the cloud's. The ground under the cloud gets as much light
-// as with the whole shell marched (16 steps of 625 m: two in the layer, which on average sample
-// its depth well; 0.7% apart), and a band that missed part of the layer fails: one 600 m too
-// low lets 28% more light through.
+// the shadow's edge within 0.2 km of the cloud's. The ground under the cloud gets about as much
+// light as with the whole shell marched, a coarse estimate (16 steps of 625 m: one well inside
+// the layer, at 5.06 km, one at its top), 0.7% apart, but not the same light: the map did
+// march another span. Checked by hand, a band 600 m too low lets 28% more light through.
 TEST(CloudShadow, AThinGenusLayerShadesTheGroundThroughItsBand) {
   ValidationGuard guard;
   Scene s = half_covered(fresh_test_folder("cloud_shadow_band"));
@@ -93,6 +93,7 @@ TEST(CloudShadow, AThinGenusLayerShadesTheGroundThroughItsBand) {
   ASSERT_GT(open, 0.0);
   EXPECT_LT(under, 0.75 * open);
   EXPECT_NEAR(under / under_shell, 1.0, 0.03) << "the band loses none of the layer's shadow";
+  EXPECT_NE(under, under_shell) << "the shadow map marched the band, not the shell";
   EXPECT_NEAR(open_shell / open, 1.0, 0.01) << "the open ground is the same either way";
 }
 

@@ -198,11 +198,11 @@ TEST(BenchCommand, WritesTheTablesAndTheChart) {
             "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,light_"
             "samples,volume_samples,cloud_ms,fetches_3d,fetches_2d,fetches_3d_per_s,probe_3d_per_s,"
             "probe_coherent_3d_per_s,probe_cached_3d_per_s,probe_random_3d_per_s,fraction_of_"
-            "probe,probe_2d_per_s,fetch_time_share,cloud_ms_fetches_twice,in_place_fetch_share,"
-            "fetch_bound_ceiling");
+            "probe,probe_2d_per_s,fetch_time_share,cloud_ms_priced_once,cloud_ms_fetches_twice,"
+            "in_place_fetch_share,fetch_bound_ceiling");
   for (size_t i = 1; i < csv.size(); ++i) {
     std::vector<std::string> cells = split_csv(csv[i]);
-    ASSERT_EQ(cells.size(), 25u) << csv[i];
+    ASSERT_EQ(cells.size(), 26u) << csv[i];
     const double gpu_ms = std::stod(cells[2]), fps = std::stod(cells[3]),
                  speedup = std::stod(cells[4]);
     EXPECT_TRUE(std::isfinite(gpu_ms) && gpu_ms > 0.0) << csv[i];

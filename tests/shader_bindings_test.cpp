@@ -68,28 +68,32 @@ TEST(ShaderBindings, EveryShaderHasItsReflectionEmbedded) {
 // is for: both row parts of the trace (constant 5) and the light volume (constant 0), and no
 // other pass; off, they carry 0. Render.TakingEveryFetchTwiceChangesNoPixel checks the pictures.
 TEST(ShaderBindings, FetchTwiceSpecialisesTheTraceAndTheLightVolume) {
-  for (bool twice : {false, true}) {
-    SCOPED_TRACE(twice ? "fetch twice" : "once");
-    const RenderGraph graph = real_frame(true, NIMBUS_VIEW_NONE, true, twice);
-    std::set<std::string> specialised;
-    for (const PassDecl& pass : graph.passes()) {
-      const uint32_t id = pass.shader == "light_volume" ? 0u : 5u;
-      const bool traces = pass.name.rfind("cloud trace", 0) == 0;
-      if (!traces && pass.shader != "light_volume") continue;
-      specialised.insert(pass.name);
-      const auto it = std::find_if(pass.constants.begin(), pass.constants.end(),
-                                   [&](const SpecialisationConstant& c) { return c.id == id; });
-      ASSERT_NE(it, pass.constants.end()) << pass.name;
-      EXPECT_EQ(it->value, twice ? 1u : 0u) << pass.name;
+  const RenderGraph once = real_frame(true, NIMBUS_VIEW_NONE, true, false);
+  const RenderGraph twice = real_frame(true, NIMBUS_VIEW_NONE, true, true);
+  ASSERT_EQ(once.passes().size(), twice.passes().size());
+  std::set<std::string> specialised;
+  for (size_t p = 0; p < once.passes().size(); ++p) {
+    const PassDecl &a = once.passes()[p], &b = twice.passes()[p];
+    ASSERT_EQ(a.name, b.name);
+    if (a.name.rfind("cloud trace", 0) != 0 && a.shader != "light_volume") {
+      EXPECT_EQ(a.constants, b.constants) << a.name << ": not a pass that prices its fetches";
+      continue;
     }
-    EXPECT_EQ(specialised, (std::set<std::string>{"cloud trace (quarter)",
-                                                  "cloud trace clear (quarter)", "light volume"}));
-    EXPECT_EQ(check_shaders(graph, &shaders::reflection), [&] {
-      size_t n = 0;
-      for (const PassDecl& pass : graph.passes()) n += !pass.shader.empty();
-      return n;
-    }());
+    specialised.insert(a.name);
+    const uint32_t id = a.shader == "light_volume" ? 0u : 5u;
+    auto value = [&](const PassDecl& pass) {
+      for (const SpecialisationConstant& c : pass.constants)
+        if (c.id == id) return int(c.value);
+      return -1;
+    };
+    EXPECT_EQ(value(a), 0) << a.name;
+    EXPECT_EQ(value(b), 1) << b.name;
   }
+  EXPECT_EQ(specialised, (std::set<std::string>{"cloud trace (quarter)",
+                                                "cloud trace clear (quarter)", "light volume"}));
+  size_t with_shader = 0;
+  for (const PassDecl& pass : twice.passes()) with_shader += !pass.shader.empty();
+  EXPECT_EQ(check_shaders(twice, &shaders::reflection), with_shader);
 }
 
 TEST(ShaderBindings, ReflectionGivesBindingsTypesAndPushConstantSizes) {

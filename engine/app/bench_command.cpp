@@ -83,7 +83,8 @@ struct Cell {
   double ms = 0;
   double cloud_ms = 0;  // the cloud passes (the trace and the light volume), same frames
   gpu::CloudCounters counters{};
-  double fetch_twice_ms = 0;  // the cloud passes with every counted fetch twice; 0: not measured
+  FetchPricing
+      pricing;  // the round whose cloud times, once and with every fetch twice, add up least
 };
 
 // The configurations whose fetches are also priced in place (FrameSettings.fetch_twice): "no
@@ -188,10 +189,10 @@ int run_bench(const BenchOptions& options) {
                        "--resolutions " + std::to_string(w) + "x" + std::to_string(h));
   Progress progress("measurement");
   const bool lightning = configured(k_views[0], configs()[0], options.sets).lightning.enabled;
+  const char* const k_unpriced =
+      "lightning is on, and the flashes' lookups would be taken twice too, uncounted.";
   if (lightning)
-    std::fprintf(stderr,
-                 "note: lightning is on, so the fetches are not priced in place (the flashes' "
-                 "lookups would be taken twice too, and they are not counted)\n");
+    std::fprintf(stderr, "note: the fetches are not priced in place: %s\n", k_unpriced);
   size_t cells_per_round = 0;
   for (size_t c = 0; c < configs().size(); ++c) cells_per_round += priced(c, lightning) ? 6 : 3;
   const uint32_t total =
@@ -214,24 +215,26 @@ int run_bench(const BenchOptions& options) {
         for (const FrameTiming& f : r.frames) ms.push_back(f.gpu_ms);
         double cell_ms = median(ms);
         Cell& cell = table[c][v];
-        const bool fastest = round == 0 || cell_ms < cell.ms;
-        if (fastest) {
+        const double once_ms = pass_median_ms(r, {k_cloud_trace_pass, k_light_volume_pass});
+        if (round == 0 || cell_ms < cell.ms) {
           cell.ms = cell_ms;
-          cell.cloud_ms = pass_median_ms(r, {k_cloud_trace_pass, k_light_volume_pass});
+          cell.cloud_ms = once_ms;
           cell.counters = r.counters;
         }
         device = r.device;
         driver = r.driver;
         progress(++done, total);
-        // Right after the cell itself, so that both see the machine alike; kept with the round
-        // the cell keeps, so that the two times always come from one round.
+        // Right after the cell itself, so that both see the machine alike. The pair kept is the
+        // round whose two times add up least: choosing by either time alone would favour a
+        // share that is too small (the fastest doubled run) or too large (the fastest single).
         if (priced(c, lightning)) {
           FrameSettings twice = frame;
           twice.fetch_twice = true;
           const double twice_ms = pass_median_ms(
               renderer.profile({.frame = twice, .frames = options.frames}, options.warmup),
               {k_cloud_trace_pass, k_light_volume_pass});
-          if (fastest) cell.fetch_twice_ms = twice_ms;
+          if (round == 0 || once_ms + twice_ms < cell.pricing.once_ms + cell.pricing.twice_ms)
+            cell.pricing = {once_ms, twice_ms};
           progress(++done, total);
         }
       }
@@ -254,11 +257,11 @@ int run_bench(const BenchOptions& options) {
   FetchRateTable fetches;
   for (const Config& c : configs()) fetches.configurations.push_back(c.name);
   for (const char* t : k_view_titles) fetches.views.push_back(t);
+  if (lightning) fetches.unpriced = k_unpriced;
   for (const auto& row : table) {
     fetches.cells.emplace_back();
     for (const Cell& cell : row)
-      fetches.cells.back().push_back(
-          fetch_rate(cell.counters, cell.cloud_ms, probe, cell.fetch_twice_ms));
+      fetches.cells.back().push_back(fetch_rate(cell.counters, cell.cloud_ms, probe, cell.pricing));
   }
 
   char date[32];
@@ -279,8 +282,8 @@ int run_bench(const BenchOptions& options) {
   csv << "configuration,view,gpu_ms,fps,speedup,rays,steps,density_samples,cheap_samples,"
          "light_samples,volume_samples,cloud_ms,fetches_3d,fetches_2d,fetches_3d_per_s,"
          "probe_3d_per_s,probe_coherent_3d_per_s,probe_cached_3d_per_s,probe_random_3d_per_s,"
-         "fraction_of_probe,probe_2d_per_s,fetch_time_share,cloud_ms_fetches_twice,"
-         "in_place_fetch_share,fetch_bound_ceiling\n";
+         "fraction_of_probe,probe_2d_per_s,fetch_time_share,cloud_ms_priced_once,"
+         "cloud_ms_fetches_twice,in_place_fetch_share,fetch_bound_ceiling\n";
   for (size_t c = 0; c < table.size(); ++c) {
     md << "| " << configs()[c].name << " |";
     for (int v = 0; v < 3; ++v) {
@@ -297,8 +300,9 @@ int run_bench(const BenchOptions& options) {
       csv << "," << cell.cloud_ms << "," << f.fetches_3d << "," << f.fetches_2d << ","
           << f.per_second << "," << probe.limit() << "," << probe.coherent.per_second() << ","
           << probe.cached.per_second() << "," << probe.random.per_second() << "," << f.fraction
-          << "," << probe.plane.per_second() << "," << f.fetch_time_share << "," << f.fetch_twice_ms
-          << "," << f.in_place_share << "," << f.fetch_bound_ceiling << "\n";
+          << "," << probe.plane.per_second() << "," << f.fetch_time_share << ","
+          << f.pricing.once_ms << "," << f.pricing.twice_ms << "," << f.in_place_share << ","
+          << f.fetch_bound_ceiling << "\n";
     }
     md << "\n";
   }

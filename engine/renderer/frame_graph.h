@@ -33,8 +33,9 @@ struct FrameSettings {
   // every row with the full pipelines, to check that the split changes no pixel.
   bool split_at_horizon = true;
   // `nimbus bench`: the cloud trace and the light volume take every fetch the work counters
-  // count twice (cloud_fetch, shared/cloud_density.glsl). The picture and the counters do not
-  // change; the extra time is what those fetches cost in place.
+  // count twice (cloud_fetch, shared/cloud_density.glsl; with lightning also the flashes'
+  // uncounted lookups, so the bench does not price such scenes). The picture and the counters do
+  // not change; the extra time is what those fetches cost in place.
   bool fetch_twice = false;
 };
 

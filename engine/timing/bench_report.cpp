@@ -39,7 +39,7 @@ double FetchProbeResult::limit() const {
 }
 
 FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
-                     const FetchProbeResult& probe, double fetch_twice_ms) {
+                     const FetchProbeResult& probe, FetchPricing pricing) {
   FetchRate r;
   r.fetches_3d = cloud_fetches_3d(counters);
   r.fetches_2d = cloud_fetches_2d(counters);
@@ -51,9 +51,9 @@ FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
   if (cloud_ms > 0 && limit > 0 && plane > 0)
     r.fetch_time_share =
         (double(r.fetches_3d) / limit + double(r.fetches_2d) / plane) / (cloud_ms * 1e-3);
-  r.fetch_twice_ms = fetch_twice_ms;
-  if (cloud_ms > 0 && fetch_twice_ms >= cloud_ms * (1 + k_min_in_place_share)) {
-    r.in_place_share = (fetch_twice_ms - cloud_ms) / cloud_ms;
+  r.pricing = pricing;
+  if (pricing.once_ms > 0 && pricing.twice_ms >= pricing.once_ms * (1 + k_min_in_place_share)) {
+    r.in_place_share = (pricing.twice_ms - pricing.once_ms) / pricing.once_ms;
     r.fetch_bound_ceiling = r.fraction / r.in_place_share;
   }
   return r;
@@ -113,28 +113,32 @@ std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTa
   md << "\n![fetch-rate fraction](fetch_fraction.svg)\n";
   bool priced = false;
   for (const auto& row : table.cells)
-    for (const FetchRate& r : row) priced = priced || r.fetch_twice_ms > 0;
+    for (const FetchRate& r : row) priced = priced || r.pricing.twice_ms > 0;
+  if (!table.unpriced.empty())
+    md << "\nThe fetches were not priced in place: " << table.unpriced << "\n";
   if (!priced) return md.str();
   md << "\n### What the fetches cost in place\n\n"
-     << "These cells were measured a second time with every counted fetch taken twice "
-        "(`FrameSettings.fetch_twice`; the picture and the counters stay the same): the extra "
-        "time is what the fetches cost in the pass, at its own coherence and with its lanes' "
-        "divergence. The in-place share is that extra over the cloud time. The fetch-bound "
-        "ceiling, the fraction over the in-place share, is the fraction of a pass that did "
+     << "These cells were measured a second time in every round, right after the cell, with "
+        "every counted fetch taken twice (`FrameSettings.fetch_twice`; the picture and the "
+        "counters stay the same): the extra time is what the fetches cost in the pass, at its "
+        "own coherence and with its lanes' divergence. Each row is the round whose two times "
+        "add up least, so that a slow spell on either side is not kept. The in-place share is "
+        "the extra over the cloud time once. The fetch-bound ceiling, the fraction over the "
+        "in-place share, is the fraction of a pass that did "
         "nothing but these fetches, at what they cost here: no arithmetic and no bookkeeping. "
-        "A fraction can approach its ceiling, and passes it only if the second fetches took "
-        "longer than the first. An extra under "
+        "A fraction can approach its ceiling, and passes it only if the extra time exceeded "
+        "the whole cloud time. An extra under "
      << fmt("%.0f", 100.0 * k_min_in_place_share)
      << "% is within a timing's noise and prices nothing.\n\n"
-     << "| configuration | view | cloud passes ms | fetches twice ms | in-place share | of the "
-        "probe | fetch-bound ceiling |\n|---|---|---:|---:|---:|---:|---:|\n";
+     << "| configuration | view | once ms | fetches twice ms | in-place share | of the probe | "
+        "fetch-bound ceiling |\n|---|---|---:|---:|---:|---:|---:|\n";
   for (size_t c = 0; c < table.cells.size(); ++c)
     for (size_t v = 0; v < table.cells[c].size(); ++v) {
       const FetchRate& r = table.cells[c][v];
-      if (r.fetch_twice_ms <= 0) continue;
+      if (r.pricing.twice_ms <= 0) continue;
       const bool measured = r.in_place_share > 0;
       md << "| " << table.configurations[c] << " | " << table.views[v] << " | "
-         << fmt("%.2f", r.cloud_ms) << " | " << fmt("%.2f", r.fetch_twice_ms) << " | "
+         << fmt("%.2f", r.pricing.once_ms) << " | " << fmt("%.2f", r.pricing.twice_ms) << " | "
          << (measured ? fmt("%.1f", 100.0 * r.in_place_share) + "%"
                       : fmt("under %.0f%%", 100.0 * k_min_in_place_share))
          << " | " << fmt("%.1f", 100.0 * r.fraction) << "% | "

@@ -36,6 +36,14 @@ struct FetchProbeResult {
   std::string plane_texture;  // e.g. "256x256 rgba8, linear, repeat"
 };
 
+// One bench cell timed a second time with every counted fetch taken twice
+// (FrameSettings.fetch_twice), and the cloud time of the same round taken once: both 0 where
+// it was not measured.
+struct FetchPricing {
+  double once_ms = 0;
+  double twice_ms = 0;
+};
+
 // The cloud pass of one bench cell, against the probe's limit.
 struct FetchRate {
   uint64_t fetches_3d = 0;  // timing/fetch_counts.h
@@ -47,23 +55,21 @@ struct FetchRate {
   // (fetches_3d / limit + fetches_2d / plane rate) / cloud time: 1 would be a pass that does
   // nothing but fetch.
   double fetch_time_share = 0;
-  // The same cell with every counted fetch taken twice (FrameSettings.fetch_twice); 0 where it
-  // was not measured.
-  double fetch_twice_ms = 0;
-  // (fetch_twice_ms - cloud_ms) / cloud_ms: the part of the cloud time its fetches take where
-  // they stand, at their own coherence and with their lanes' divergence. 0 where not measured or
-  // where the second fetch added less than k_min_in_place_share: that is the noise of a timing,
-  // and would make the ceiling soar.
+  FetchPricing pricing;
+  // (twice_ms - once_ms) / once_ms: the part of the cloud time its fetches take where they
+  // stand, at their own coherence and with their lanes' divergence. 0 where not measured or
+  // where the second fetches added less than k_min_in_place_share: that is the noise of a
+  // timing, and would make the ceiling soar.
   double in_place_share = 0;
   // fraction / in_place_share: the fraction a pass would reach that did nothing but these
-  // fetches at their in-place cost (no arithmetic, no bookkeeping). The fraction stays under it
-  // while the second fetches take no longer than the first (in_place_share <= 1). 0 where
+  // fetches at their in-place cost (no arithmetic, no bookkeeping). The fraction exceeds it
+  // only if the extra time exceeds the whole cloud time (in_place_share > 1). 0 where
   // in_place_share is.
   double fetch_bound_ceiling = 0;
 };
 inline constexpr double k_min_in_place_share = 0.05;
 FetchRate fetch_rate(const gpu::CloudCounters& counters, double cloud_ms,
-                     const FetchProbeResult& probe, double fetch_twice_ms = 0);
+                     const FetchProbeResult& probe, FetchPricing pricing = {});
 
 // Median GPU time over the frames of the passes whose name starts with one of `prefixes` (summed
 // per frame, when several do); 0 when none does.
@@ -73,6 +79,7 @@ struct FetchRateTable {
   std::vector<std::string> configurations;
   std::vector<std::string> views;
   std::vector<std::vector<FetchRate>> cells;  // [configuration][view]
+  std::string unpriced;  // why no cell was priced, when none was for a reason: one sentence
 };
 
 // "## Fetch rate" of bench.md: the probes' rates, then per cell the cloud passes' fetches,

@@ -24,9 +24,11 @@ bool enabled(uint flag) { return (NIMBUS_FLAGS & flag) != 0u; }
 // is taken a second time, 0.37 texture units away: the pass's extra time is then what its
 // fetches cost in place, with its own coherence and divergence, which the probes cannot see.
 // The second result can only win where a channel of a filtered unorm texel (0 to 1) exceeds 2,
-// which never happens, so the picture and the counters are those of one fetch; but the compiler
-// cannot prove it and keeps the fetch, all four channels of it. (Not `< 0`: a unorm texel is an
-// unsigned integer converted, which the compiler may know is never negative.) The lightning's
+// which never happens, so the picture and the counters are those of one fetch. A compiler could
+// in principle know the range of a unorm texel and drop the fetch; lavapipe's does not (the
+// bench's first form added 1e-9 times the second result, which no compiler may drop, and cost
+// the same: docs/benchmarks.md, ninth round). All four channels are tested, so that a driver
+// cannot narrow the second fetch to the channels its caller reads. The lightning's
 // lookups (bolt_gates, flash_light in cloud_trace.glsl) go through here too, uncounted, so the
 // bench does not price scenes with lightning.
 #ifndef NIMBUS_FETCH_TWICE
