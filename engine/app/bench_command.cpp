@@ -83,9 +83,12 @@ struct Cell {
   double ms = 0;
   double cloud_ms = 0;  // the cloud passes (the trace and the light volume), same frames
   gpu::CloudCounters counters{};
-  FetchPricing
-      pricing;  // the round whose cloud times, once and with every fetch twice, add up least
+  // The round whose cloud times, once and with every fetch twice, add up least.
+  FetchPricing pricing;
 };
+
+// The cloud passes: the ones that add to the work counters, whose time the fetches divide.
+const std::vector<std::string> k_cloud_passes = {k_cloud_trace_pass, k_light_volume_pass};
 
 // The configurations whose fetches are also priced in place (FrameSettings.fetch_twice): "no
 // optimisation", the pass that is mostly fetches, and "all", the one the speed goal names.
@@ -215,7 +218,7 @@ int run_bench(const BenchOptions& options) {
         for (const FrameTiming& f : r.frames) ms.push_back(f.gpu_ms);
         double cell_ms = median(ms);
         Cell& cell = table[c][v];
-        const double once_ms = pass_median_ms(r, {k_cloud_trace_pass, k_light_volume_pass});
+        const double once_ms = pass_median_ms(r, k_cloud_passes);
         if (round == 0 || cell_ms < cell.ms) {
           cell.ms = cell_ms;
           cell.cloud_ms = once_ms;
@@ -232,7 +235,7 @@ int run_bench(const BenchOptions& options) {
           twice.fetch_twice = true;
           const double twice_ms = pass_median_ms(
               renderer.profile({.frame = twice, .frames = options.frames}, options.warmup),
-              {k_cloud_trace_pass, k_light_volume_pass});
+              k_cloud_passes);
           if (round == 0 || once_ms + twice_ms < cell.pricing.once_ms + cell.pricing.twice_ms)
             cell.pricing = {once_ms, twice_ms};
           progress(++done, total);

@@ -124,9 +124,9 @@ std::string fetch_rate_markdown(const FetchProbeResult& probe, const FetchRateTa
         "own coherence and with its lanes' divergence. Each row is the round whose two times "
         "add up least, so that a slow spell on either side is not kept. The in-place share is "
         "the extra over the cloud time once. The fetch-bound ceiling, the fraction over the "
-        "in-place share, is the fraction of a pass that did "
-        "nothing but these fetches, at what they cost here: no arithmetic and no bookkeeping. "
-        "A fraction can approach its ceiling, and passes it only if the extra time exceeded "
+        "in-place share, is the fraction of a pass that did nothing but these fetches, at what "
+        "they cost here: no arithmetic and no bookkeeping. A fraction can approach its ceiling, "
+        "and passes it only if the extra time exceeded "
         "the whole cloud time. An extra under "
      << fmt("%.0f", 100.0 * k_min_in_place_share)
      << "% is within a timing's noise and prices nothing.\n\n"
